@@ -3,6 +3,7 @@
 
 cube.{obj,stl,ply,glb}: the unit cube [0,1]^3, 12 outward-facing triangles, one per format.
 tower.obj: a 10 x 10 m square tower 60 m tall with a 10 m pyramid roof, base centred at the origin.
+aircraft.obj: the playback's aircraft, nose along +x, length 1 centred at the origin, wings in x-y, fin up.
 """
 import json
 import os
@@ -25,6 +26,24 @@ def tower():
         j = (i + 1) % 4
         t += [(i, j, 4 + j), (i, 4 + j, 4 + i)]  # walls
         t.append((4 + i, 4 + j, 8))  # roof
+    return v, t
+
+
+def aircraft():
+    # A closed diamond-section fuselage, then thin flat wings, tailplane and fin (two-sided triangles).
+    v = [(0.5, 0, 0), (-0.5, 0, 0), (0.1, 0.06, 0), (0.1, -0.06, 0), (0.1, 0, 0.06), (0.1, 0, -0.05)]
+    t = [(0, 2, 4), (0, 4, 3), (0, 3, 5), (0, 5, 2), (1, 4, 2), (1, 3, 4), (1, 5, 3), (1, 2, 5)]
+
+    def plate(corners):
+        i = len(v)
+        v.extend(corners)
+        t.extend([(i, i + 1, i + 2), (i, i + 2, i + 3)])
+
+    plate([(0.12, 0.0, 0.0), (-0.12, 0.0, 0.0), (-0.2, 0.45, 0.02), (-0.05, 0.45, 0.02)])  # left wing
+    plate([(0.12, 0.0, 0.0), (-0.05, -0.45, 0.02), (-0.2, -0.45, 0.02), (-0.12, 0.0, 0.0)])  # right wing
+    plate([(-0.35, 0.0, 0.0), (-0.5, 0.0, 0.0), (-0.52, 0.18, 0.0), (-0.42, 0.18, 0.0)])  # tailplane
+    plate([(-0.35, 0.0, 0.0), (-0.42, -0.18, 0.0), (-0.52, -0.18, 0.0), (-0.5, 0.0, 0.0)])
+    plate([(-0.33, 0.0, 0.02), (-0.5, 0.0, 0.02), (-0.52, 0.0, 0.2), (-0.44, 0.0, 0.2)])  # fin
     return v, t
 
 
@@ -95,3 +114,4 @@ if __name__ == "__main__":
     write_ply(os.path.join(HERE, "cube.ply"), CUBE_V, CUBE_T)
     write_glb(os.path.join(HERE, "cube.glb"), CUBE_V, CUBE_T)
     write_obj(os.path.join(HERE, "tower.obj"), *tower(), "tower")
+    write_obj(os.path.join(HERE, "aircraft.obj"), *aircraft(), "aircraft")

@@ -1,0 +1,75 @@
+#include "slalom/ui/flight_session.hpp"
+
+#include "slalom/planning/primitive_generator.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace slalom::ui {
+
+namespace rt = planning::runtime;
+
+FlightSession::FlightSession(const scene::Course& course, const std::filesystem::path& course_dir,
+                             const scene::FlightOptions& options)
+    : course_(course),
+      model_(scene::make_aircraft_model(options.aircraft_model.value_or(course.aircraft.model), course.aircraft)),
+      table_(planning::generate_primitives(*model_)),
+      world_(std::make_unique<InjectableWorld>(scene::Environment(course, course_dir, options.environment))),
+      global_(course.world.min, course.world.max, model_->limits(), options.global),
+      local_(table_, model_->limits()),
+      runtime_(*model_, global_, local_, options.runtime) {
+  runtime_.reset(scene::runtime_problem(course_, *world_));
+}
+
+rt::FlightStatus FlightSession::step() { return runtime_.step(); }
+
+rt::FlightStatus FlightSession::advance_to(double t) {
+  while (!finished() && time() < t) runtime_.step();
+  return runtime_.result().status;
+}
+
+FlightSnapshot FlightSession::snapshot() const {
+  const rt::RuntimeResult& r = runtime_.result();
+  FlightSnapshot s;
+  s.status = r.status;
+  s.reason = r.reason;
+  s.time = time();
+  s.flown.status = r.status;
+  s.flown.reason = r.reason;
+  s.flown.trajectory = r.trajectory;
+  s.flown.events = r.events;
+  s.flown.replans = r.replans;
+  s.flown.emergencies = r.emergencies;
+  s.path = runtime_.path();
+  if (!r.global_routes.empty()) s.global_route = r.global_routes.back().points;
+  if (!r.local_plans.empty()) s.local = r.local_plans.back();
+  s.emergency = r.emergency.value_or(runtime_.emergency_plan());
+  s.injected = world_->injected();
+  s.unsensed = world_->environment().unsensed();
+  return s;
+}
+
+Eigen::Vector3d point_ahead(const std::vector<Eigen::Vector3d>& path, const Eigen::Vector3d& position, double distance) {
+  assert(!path.empty());
+  // The nearest point on any segment, then walk on from there.
+  std::size_t segment = 0;
+  double along = 0.0, best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector3d d = path[i + 1] - path[i];
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0 ? std::clamp((position - path[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist = (path[i] + s * d - position).norm();
+    if (dist < best) best = dist, segment = i, along = s * std::sqrt(len2);
+  }
+  double left = distance + along;
+  for (std::size_t i = segment; i + 1 < path.size(); ++i) {
+    const double len = (path[i + 1] - path[i]).norm();
+    if (left <= len) return path[i] + (left / std::max(len, 1e-12)) * (path[i + 1] - path[i]);
+    left -= len;
+  }
+  return path.back();
+}
+
+}  // namespace slalom::ui

@@ -1,0 +1,95 @@
+#include "slalom/ui/flight_worker.hpp"
+
+#include <chrono>
+
+namespace slalom::ui {
+
+FlightWorker::FlightWorker(MakeSession make) : thread_([this, make = std::move(make)] { run(make); }) {}
+
+FlightWorker::~FlightWorker() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void FlightWorker::set_target_time(double t) {
+  {
+    const std::lock_guard lock(mutex_);
+    target_ = t;
+  }
+  wake_.notify_all();
+}
+
+void FlightWorker::inject(const InjectedShape& shape) {
+  const std::lock_guard lock(mutex_);
+  if (session_ != nullptr) {
+    session_->inject(shape);  // the world's own queue: the runtime takes it in at its next sensing
+  } else {
+    pending_.push_back(shape);
+  }
+}
+
+std::optional<FlightSnapshot> FlightWorker::snapshot() const {
+  const std::lock_guard lock(mutex_);
+  return snapshot_;
+}
+
+std::string FlightWorker::error() const {
+  const std::lock_guard lock(mutex_);
+  return error_;
+}
+
+void FlightWorker::publish(const FlightSession& session) {
+  FlightSnapshot s = session.snapshot();  // copied outside the lock
+  const std::lock_guard lock(mutex_);
+  snapshot_ = std::move(s);
+}
+
+void FlightWorker::run(MakeSession make) {
+  std::unique_ptr<FlightSession> session;
+  try {
+    session = make();
+  } catch (const std::exception& e) {
+    const std::lock_guard lock(mutex_);
+    error_ = e.what();
+  }
+  if (!session) {
+    ready_ = finished_ = true;
+    return;
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    session_ = session.get();
+    for (const InjectedShape& s : pending_) session->inject(s);
+    pending_.clear();
+  }
+  publish(*session);
+  ready_ = true;
+  auto last_publish = std::chrono::steady_clock::now();
+  while (true) {
+    {
+      std::unique_lock lock(mutex_);
+      if (!stop_ && (session->finished() || session->time() >= target_)) {
+        lock.unlock();
+        publish(*session);
+        if (session->finished()) finished_ = true;  // after the last publish: finished() means final
+        lock.lock();
+        wake_.wait(lock, [&] { return stop_ || (!session->finished() && session->time() < target_); });
+      }
+      if (stop_) break;
+    }
+    session->step();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_publish >= std::chrono::milliseconds(15)) {
+      publish(*session);
+      last_publish = now;
+    }
+  }
+  const std::lock_guard lock(mutex_);
+  session_ = nullptr;
+}
+
+}  // namespace slalom::ui
