@@ -9,3 +9,5 @@ target_include_directories(slalom_ui PUBLIC include)
 target_link_libraries(slalom_ui
   PUBLIC slalom_scene slalom_planning Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
          OpenGL::OpenGL OpenGL::EGL)
+# The playback dock draws the aircraft with assets/meshes/aircraft.obj.
+target_compile_definitions(slalom_ui PRIVATE SLALOM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -40,6 +40,8 @@ struct Viewport::Impl {
   std::optional<scene::ItemRef> selection;
   std::vector<scene::ItemRef> highlighted;
   Overlays overlays;
+  std::optional<TriangleMesh> aircraft_mesh;
+  bool aircraft_dirty = false;
   Camera camera;
   std::optional<ViewPreset> fitted;  // the preset the camera still shows untouched: refit on resize
   ViewportTool* tool = nullptr;
@@ -112,6 +114,12 @@ void Viewport::set_overlays(Overlays overlays) {
   update();
 }
 
+void Viewport::set_aircraft_mesh(TriangleMesh mesh) {
+  impl_->aircraft_mesh = std::move(mesh);
+  impl_->aircraft_dirty = true;
+  update();
+}
+
 void Viewport::set_tool(ViewportTool* tool) { impl_->tool = tool; }
 
 void Viewport::fit_to_course() { set_view(ViewPreset::iso); }
@@ -159,6 +167,7 @@ void Viewport::initializeGL() {
     return;
   }
   impl_->scene_dirty = impl_->overlays_dirty = impl_->decorations_dirty = true;
+  impl_->aircraft_dirty = impl_->aircraft_mesh.has_value();
   // The context can go away before the widget (re-parenting): free GL objects while it is still current.
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
     makeCurrent();
@@ -181,6 +190,8 @@ void Viewport::paintGL() {
     v.renderer->set_course(v.scene.course);
   }
   if (v.overlays_dirty) v.renderer->set_overlays(v.overlays);
+  if (v.aircraft_dirty) v.renderer->set_aircraft_mesh(*v.aircraft_mesh);
+  v.aircraft_dirty = false;
   if (v.decorations_dirty) {
     v.renderer->set_selection(v.selection);
     v.renderer->set_highlighted(v.highlighted);

@@ -8,6 +8,7 @@
 #include "slalom/ui/gate_list.hpp"
 #include "slalom/ui/problems_panel.hpp"
 #include "slalom/ui/property_panel.hpp"
+#include "slalom/ui/playback_dock.hpp"
 #include "slalom/ui/search_debugger.hpp"
 #include "slalom/ui/tools.hpp"
 #include "slalom/ui/undo_adapter.hpp"
@@ -248,6 +249,21 @@ void MainWindow::build_actions() {
     dock->show();
     debugger->search();
   })->setObjectName("debug_global_search");
+  // Playback with obstacle injection (docs/debugger.md): flies the course as it is now on a worker thread.
+  plan_menu->addAction(tr("Fly and Play &Back"), this, [this] {
+    auto* dock = findChild<QDockWidget*>("playback_dock");
+    if (dock == nullptr) {
+      dock = new QDockWidget(tr("Playback"), this);
+      dock->setObjectName("playback_dock");
+      dock->setWidget(new PlaybackDock(viewport_, [this] { viewport_->set_tool(tool_); }));
+      addDockWidget(Qt::BottomDockWidgetArea, dock);
+    }
+    auto* playback = static_cast<PlaybackDock*>(dock->widget());
+    playback->set_course(document_.course(), course_dir());
+    dock->show();
+    playback->start();
+    playback->set_playing(true);
+  })->setObjectName("fly_and_play_back");
 
   auto* tools = menuBar()->addMenu(tr("&Tools"));
   tool_actions_ = new QActionGroup(this);

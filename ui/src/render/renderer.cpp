@@ -223,6 +223,7 @@ struct Renderer::Impl {
   GLuint line = 0;
   GLuint point = 0;
   Buffer cube, sphere, gate_hoop, gate_arrow, glyph;
+  std::optional<Buffer> aircraft_mesh;
   std::map<std::string, Buffer> meshes;
   GLuint voxel_vao = 0, voxel_instances = 0;
   GLsizei voxel_count = 0;
@@ -372,6 +373,7 @@ Renderer::~Renderer() {
     b->destroy();
   }
   for (auto& [file, b] : r.meshes) b.destroy();
+  if (r.aircraft_mesh) r.aircraft_mesh->destroy();
   glDeleteBuffers(1, &r.voxel_instances);
   glDeleteVertexArrays(1, &r.voxel_vao);
   glDeleteProgram(r.lit);
@@ -434,6 +436,11 @@ void Renderer::set_overlays(const Overlays& overlays) {
   r.aircraft_direction = overlays.aircraft_direction;
 }
 
+void Renderer::set_aircraft_mesh(const TriangleMesh& mesh) {
+  if (impl_->aircraft_mesh) impl_->aircraft_mesh->destroy();
+  impl_->aircraft_mesh = lit_buffer(render::flat_triangles(mesh));
+}
+
 void Renderer::set_selection(std::optional<scene::ItemRef> item) { impl_->selection = item; }
 
 void Renderer::set_highlighted(std::vector<scene::ItemRef> items) { impl_->highlighted = std::move(items); }
@@ -486,10 +493,13 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
              r.colour_of({Kind::start, 0}, kStart));
   if (r.aircraft_position) {
     const Eigen::Vector3d d = r.aircraft_direction.normalized();
-    r.draw_lit(r.glyph,
-               oriented_frame(*r.aircraft_position, std::atan2(d.y(), d.x()), std::asin(std::clamp(d.z(), -1.0, 1.0))) *
-                   Eigen::Translation3d(-0.5 * marker, 0, 0) * Eigen::Scaling(marker),
-               kAircraft);
+    const Eigen::Affine3d frame =
+        oriented_frame(*r.aircraft_position, std::atan2(d.y(), d.x()), std::asin(std::clamp(d.z(), -1.0, 1.0)));
+    if (r.aircraft_mesh) {
+      r.draw_lit(*r.aircraft_mesh, frame * Eigen::Scaling(marker), kAircraft);
+    } else {
+      r.draw_lit(r.glyph, frame * Eigen::Translation3d(-0.5 * marker, 0, 0) * Eigen::Scaling(marker), kAircraft);
+    }
   }
   const auto draw_obstacles = [&](bool known) {
     for (std::size_t i = 0; i < c.obstacles.size(); ++i) {

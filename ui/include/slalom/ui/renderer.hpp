@@ -30,6 +30,8 @@ class Renderer {
   void set_meshes(const std::map<std::string, TriangleMesh>& meshes);
   void set_voxels(const std::vector<Voxel>& voxels);
   void set_overlays(const Overlays& overlays);
+  // Draws the overlays' aircraft with this mesh (nose along +x, length 1, centred) instead of the glyph.
+  void set_aircraft_mesh(const TriangleMesh& mesh);
   void set_selection(std::optional<scene::ItemRef> item);
   void set_highlighted(std::vector<scene::ItemRef> items);
 

@@ -49,6 +49,8 @@ class Viewport : public QOpenGLWidget {
   void set_selection(std::optional<scene::ItemRef> item);
   void set_highlighted(const std::vector<scene::ItemRef>& items);  // problems panel: drawn in warning colour
   void set_overlays(Overlays overlays);
+  // The overlays' aircraft drawn as this mesh (nose +x, length 1, centred), e.g. assets/meshes/aircraft.obj.
+  void set_aircraft_mesh(TriangleMesh mesh);
 
   void set_tool(ViewportTool* tool);  // not owned; nullptr: camera navigation only
 

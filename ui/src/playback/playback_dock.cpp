@@ -1,0 +1,237 @@
+#include "slalom/ui/playback_dock.hpp"
+
+#include "slalom/scene/mesh_import.hpp"
+#include "slalom/ui/flight_overlays.hpp"
+#include "slalom/ui/playback.hpp"
+#include "slalom/ui/playback_timeline.hpp"
+#include "slalom/ui/viewport.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtDebug>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace slalom::ui {
+
+namespace {
+
+constexpr int kFrameMs = 33;
+// How far the simulated flight may run ahead of the playback: enough to hide a replan's latency, short
+// enough that an obstacle dropped ahead of the shown aircraft is still ahead of the simulated one.
+double lookahead(double speed) { return std::max(1.0, 0.2 * speed); }
+
+double flown_until(const FlightSnapshot& s) { return s.flown.trajectory.empty() ? 0.0 : s.flown.trajectory.back().t; }
+
+}  // namespace
+
+PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_tool, QWidget* parent)
+    : QWidget(parent),
+      viewport_(viewport),
+      restore_tool_(std::move(restore_tool)),
+      tool_([this]() -> std::optional<double> {
+        if (!snapshot_ || snapshot_->flown.trajectory.empty()) return std::nullopt;
+        return Playback(snapshot_->flown, 0.0).sample_at(time_).position.z();
+      },
+            [this](const Eigen::Vector3d& centre) { inject_at(centre); }) {
+  play_button_ = new QPushButton(tr("Play"));
+  play_button_->setCheckable(true);
+  speed_box_ = new QComboBox;
+  for (double s : kPlaybackSpeeds) speed_box_->addItem(QStringLiteral("%1x").arg(s), s);
+  chase_box_ = new QCheckBox(tr("Chase camera"));
+  inject_button_ = new QPushButton(tr("Inject"));
+  inject_button_->setCheckable(true);
+  inject_button_->setToolTip(tr("Click in the view to drop an unknown obstacle at the aircraft's height"));
+  shape_box_ = new QComboBox;
+  shape_box_->addItems({tr("sphere"), tr("box")});
+  size_box_ = new QDoubleSpinBox;
+  size_box_->setRange(1.0, 500.0);
+  size_box_->setValue(15.0);
+  size_box_->setSuffix(tr(" m"));
+  size_box_->setToolTip(tr("Sphere radius or half the box side"));
+  auto* restart = new QPushButton(tr("Fly Again"));
+  timeline_ = new PlaybackTimeline;
+  status_ = new QLabel;
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* controls = new QHBoxLayout;
+  for (QWidget* w : std::initializer_list<QWidget*>{restart, play_button_, speed_box_, chase_box_, inject_button_, shape_box_, size_box_})
+    controls->addWidget(w);
+  controls->addStretch();
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(controls);
+  layout->addWidget(timeline_);
+  layout->addWidget(status_);
+
+  connect(restart, &QPushButton::clicked, this, [this] { start(); set_playing(true); });
+  connect(play_button_, &QPushButton::toggled, this, [this](bool on) { set_playing(on); });
+  connect(chase_box_, &QCheckBox::toggled, this, [this](bool on) { set_chase(on); });
+  connect(inject_button_, &QPushButton::toggled, this, [this](bool on) { set_inject_tool(on); });
+  connect(timeline_, &PlaybackTimeline::seek_requested, this, [this](double t) { seek(t); });
+
+  timer_ = new QTimer(this);
+  timer_->setInterval(kFrameMs);
+  connect(timer_, &QTimer::timeout, this, &PlaybackDock::tick);
+
+  if (viewport_ != nullptr) {
+    const std::string mesh = SLALOM_ASSET_DIR "/meshes/aircraft.obj";
+    try {
+      viewport_->set_aircraft_mesh(scene::load_mesh(mesh));
+    } catch (const std::exception& e) {
+      qWarning("Playback: %s (the aircraft is drawn as a glyph)", e.what());
+    }
+  }
+}
+
+PlaybackDock::~PlaybackDock() {
+  if (inject_button_->isChecked() && viewport_ != nullptr) viewport_->set_tool(nullptr);
+}
+
+void PlaybackDock::set_course(const scene::Course& course, const std::string& course_dir) {
+  worker_.reset();
+  snapshot_.reset();
+  course_ = course;
+  course_dir_ = course_dir;
+  time_ = 0.0;
+  set_playing(false);
+  timer_->stop();
+  status_->setText(tr("Not flying"));
+}
+
+void PlaybackDock::start() {
+  if (!course_) return;
+  worker_.reset();
+  snapshot_.reset();
+  time_ = 0.0;
+  worker_ = std::make_unique<FlightWorker>(
+      [course = *course_, dir = course_dir_] { return std::make_unique<FlightSession>(course, dir); });
+  worker_->set_target_time(lookahead(speed()));
+  clock_.start();
+  timer_->start();
+  status_->setText(tr("Planning the first route..."));
+}
+
+void PlaybackDock::set_playing(bool playing) {
+  playing_ = playing;
+  const QSignalBlocker block(play_button_);
+  play_button_->setChecked(playing);
+  play_button_->setText(playing ? tr("Pause") : tr("Play"));
+}
+
+void PlaybackDock::set_speed(double times_real_time) {
+  const int i = speed_box_->findData(times_real_time);
+  if (i >= 0) speed_box_->setCurrentIndex(i);
+}
+
+double PlaybackDock::speed() const { return speed_box_->currentData().toDouble(); }
+
+void PlaybackDock::seek(double t) {
+  time_ = std::clamp(t, 0.0, snapshot_ ? flown_until(*snapshot_) : 0.0);
+  draw();
+}
+
+void PlaybackDock::set_chase(bool chase) {
+  chase_ = chase;
+  const QSignalBlocker block(chase_box_);
+  chase_box_->setChecked(chase);
+  if (chase && viewport_ != nullptr && course_) {
+    Camera c = viewport_->camera();
+    c.distance = 2.5 * course_->aircraft.sensor_range;
+    c.elevation = 0.35;
+    viewport_->set_camera(c);
+  }
+  draw();
+}
+
+void PlaybackDock::set_inject_tool(bool on) {
+  const QSignalBlocker block(inject_button_);
+  inject_button_->setChecked(on);
+  if (viewport_ == nullptr) return;
+  if (on) {
+    viewport_->set_tool(&tool_);
+  } else if (restore_tool_) {
+    restore_tool_();
+  } else {
+    viewport_->set_tool(nullptr);
+  }
+}
+
+void PlaybackDock::inject_at(const Eigen::Vector3d& centre) {
+  if (!worker_) return;
+  const double size = size_box_->value();
+  if (shape_box_->currentIndex() == 0) {
+    worker_->inject(scene::SphereShape{centre, size});
+  } else {
+    worker_->inject(scene::BoxShape{centre - Eigen::Vector3d::Constant(size), centre + Eigen::Vector3d::Constant(size)});
+  }
+}
+
+bool PlaybackDock::inject_ahead(double distance) {
+  if (!snapshot_ || snapshot_->path.empty() || snapshot_->flown.trajectory.empty()) return false;
+  const Eigen::Vector3d here = Playback(snapshot_->flown, 0.0).sample_at(time_).position;
+  inject_at(point_ahead(snapshot_->path, here, distance));
+  return true;
+}
+
+void PlaybackDock::tick() {
+  const double dt = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+  clock_.restart();
+  if (!worker_) return;
+  if (auto s = worker_->snapshot()) snapshot_ = std::move(s);
+  if (!worker_->error().empty()) {
+    status_->setText(tr("Cannot fly: %1").arg(QString::fromStdString(worker_->error())));
+    timer_->stop();
+    return;
+  }
+  if (!snapshot_) return;
+  const double available = flown_until(*snapshot_);
+  if (playing_) time_ = std::min(time_ + speed() * dt, available);
+  if (playing_ && worker_->finished() && time_ >= available) set_playing(false);
+  worker_->set_target_time(time_ + lookahead(speed()));
+  draw();
+}
+
+void PlaybackDock::draw() {
+  if (!snapshot_ || !course_) return;
+  const FlightSnapshot& s = *snapshot_;
+  Playback playback(s.flown, course_->aircraft.sensor_range);
+  timeline_->set_span(0.0, std::max(flown_until(s), 1e-3), flown_until(s));
+  timeline_->set_markers(playback.markers());
+  timeline_->set_time(time_);
+  status_->setText(status_text());
+  if (viewport_ == nullptr) return;
+  viewport_->set_overlays(flight_overlays(s, *course_, time_));
+  if (chase_ && !s.flown.trajectory.empty()) {
+    const auto now = playback.sample_at(time_);
+    Camera c = viewport_->camera();
+    c.target = now.position;
+    c.azimuth = now.yaw + std::numbers::pi;  // the eye behind the aircraft
+    viewport_->set_camera(c);
+  }
+}
+
+QString PlaybackDock::status_text() const {
+  if (!snapshot_) return tr("Not flying");
+  const FlightSnapshot& s = *snapshot_;
+  const auto sensed = std::count_if(s.injected.begin(), s.injected.end(), [](const InjectedObstacle& o) { return o.sensed; });
+  QString text = tr("t %1 s of %2 s flown | %3 | replans %4 | emergencies %5 | injected %6 (%7 sensed)")
+                     .arg(time_, 0, 'f', 1)
+                     .arg(flown_until(s), 0, 'f', 1)
+                     .arg(QString::fromLatin1(planning::runtime::to_string(s.status)))
+                     .arg(s.flown.replans)
+                     .arg(s.flown.emergencies)
+                     .arg(s.injected.size())
+                     .arg(sensed);
+  if (!s.reason.empty()) text += tr(" | %1").arg(QString::fromStdString(s.reason));
+  return text;
+}
+
+}  // namespace slalom::ui
