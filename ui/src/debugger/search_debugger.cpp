@@ -19,7 +19,6 @@
 namespace slalom::ui {
 
 using planning::GlobalHeuristicKind;
-using planning::SearchEventKind;
 
 namespace {
 
@@ -171,21 +170,13 @@ bool SearchDebugger::search() {
 
 void SearchDebugger::step(int expansions) {
   if (!player_) return;
-  for (int done = 0; done < expansions && player_->step_forward();)
-    if (player_->trace()[player_->cursor() - 1].kind == SearchEventKind::closed) {
-      ++done;
-      // The events an expansion opens belong to it: stop before the next expansion.
-      while (!player_->at_end() && player_->trace()[player_->cursor()].kind != SearchEventKind::closed)
-        player_->step_forward();
-    }
+  step_expansions(*player_, expansions);
   refresh();
 }
 
 void SearchDebugger::step_back(int expansions) {
   if (!player_) return;
-  // Undoing an expansion's `closed` event lands just before it, where step() stops too.
-  for (int done = 0; done < expansions && player_->step_back();)
-    if (player_->trace()[player_->cursor()].kind == SearchEventKind::closed) ++done;
+  step_back_expansions(*player_, expansions);
   refresh();
 }
 

@@ -133,4 +133,23 @@ std::vector<std::uint32_t> TracePlayer::nodes_with(TraceNodeStatus s) const {
   return out;
 }
 
+int step_expansions(TracePlayer& player, int expansions) {
+  using planning::SearchEventKind;
+  int done = 0;
+  while (done < expansions && player.step_forward()) {
+    if (player.trace()[player.cursor() - 1].kind != SearchEventKind::closed) continue;
+    ++done;
+    // The events an expansion opens belong to it: stop before the next expansion.
+    while (!player.at_end() && player.trace()[player.cursor()].kind != SearchEventKind::closed) player.step_forward();
+  }
+  return done;
+}
+
+int step_back_expansions(TracePlayer& player, int expansions) {
+  int done = 0;
+  while (done < expansions && player.step_back())
+    if (player.trace()[player.cursor()].kind == planning::SearchEventKind::closed) ++done;
+  return done;
+}
+
 }  // namespace slalom::ui

@@ -15,10 +15,8 @@ Eigen::Vector4f heat_colour(float t, float alpha) {
   return {r, g, b, alpha};
 }
 
-namespace {
-
-// Depth of every seen node in the current tree (parents resolved once each).
-std::vector<int> depths(const TracePlayer& player) {
+// Parents are resolved once each.
+std::vector<int> trace_depths(const TracePlayer& player) {
   const auto nodes = player.nodes();
   std::vector<int> depth(nodes.size(), -1);
   std::vector<std::uint32_t> chain;
@@ -36,14 +34,12 @@ std::vector<int> depths(const TracePlayer& player) {
   return depth;
 }
 
-}  // namespace
-
 Overlays trace_overlays(const TracePlayer& player, std::span<const Eigen::Vector3f> positions,
                         const TraceOverlayOptions& options) {
   Overlays o;
   const auto nodes = player.nodes();
   const std::size_t n = std::min(nodes.size(), positions.size());
-  const std::vector<int> depth = options.colour_by == TraceColourBy::depth ? depths(player) : std::vector<int>{};
+  const std::vector<int> depth = options.colour_by == TraceColourBy::depth ? trace_depths(player) : std::vector<int>{};
   const int max_depth = depth.empty() ? 1 : std::max(1, *std::max_element(depth.begin(), depth.end()));
   const auto value = [&](std::uint32_t i) {
     const TraceNodeState& s = nodes[i];

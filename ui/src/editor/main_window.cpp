@@ -8,6 +8,7 @@
 #include "slalom/ui/gate_list.hpp"
 #include "slalom/ui/problems_panel.hpp"
 #include "slalom/ui/property_panel.hpp"
+#include "slalom/ui/local_search_debugger.hpp"
 #include "slalom/ui/playback_dock.hpp"
 #include "slalom/ui/search_debugger.hpp"
 #include "slalom/ui/tools.hpp"
@@ -249,6 +250,29 @@ void MainWindow::build_actions() {
     dock->show();
     debugger->search();
   })->setObjectName("debug_global_search");
+  // The local best-first debugger: start to the first gate; clicks in the view pick tree nodes while it is open.
+  plan_menu->addAction(tr("Debug &Local Search"), this, [this] {
+    auto* dock = findChild<QDockWidget*>("local_search_debugger_dock");
+    if (dock == nullptr) {
+      dock = new QDockWidget(tr("Local Search Debugger"), this);
+      dock->setObjectName("local_search_debugger_dock");
+      dock->setWidget(new LocalSearchDebugger([this](Overlays o) { viewport_->set_overlays(std::move(o)); }));
+      addDockWidget(Qt::BottomDockWidgetArea, dock);
+      connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (!visible) viewport_->set_tool(tool_);
+      });
+    }
+    auto* debugger = static_cast<LocalSearchDebugger*>(dock->widget());
+    try {
+      debugger->set_course(document_.course(), course_dir());
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("Cannot debug the local search: %1").arg(e.what()));
+      return;
+    }
+    dock->show();
+    viewport_->set_tool(debugger->pick_tool());
+    debugger->search();
+  })->setObjectName("debug_local_search");
   // Playback with obstacle injection (docs/debugger.md): flies the course as it is now on a worker thread.
   plan_menu->addAction(tr("Fly and Play &Back"), this, [this] {
     auto* dock = findChild<QDockWidget*>("playback_dock");

@@ -37,11 +37,13 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
     : QWidget(parent),
       viewport_(viewport),
       restore_tool_(std::move(restore_tool)),
-      tool_([this]() -> std::optional<double> {
-        if (!snapshot_ || snapshot_->flown.trajectory.empty()) return std::nullopt;
-        return Playback(snapshot_->flown, 0.0).sample_at(time_).position.z();
-      },
-            [this](const Eigen::Vector3d& centre) { inject_at(centre); }) {
+      tool_([this](Viewport& view, const QPointF& at) {
+        if (!snapshot_ || snapshot_->flown.trajectory.empty()) return false;
+        const double height = Playback(snapshot_->flown, 0.0).sample_at(time_).position.z();
+        const auto point = view.pick_on_plane(at, height);
+        if (point) inject_at(*point);
+        return point.has_value();
+      }) {
   play_button_ = new QPushButton(tr("Play"));
   play_button_->setCheckable(true);
   speed_box_ = new QComboBox;

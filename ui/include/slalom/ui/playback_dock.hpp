@@ -6,7 +6,7 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/ui/flight_worker.hpp"
-#include "slalom/ui/inject_tool.hpp"
+#include "slalom/ui/click_tool.hpp"
 
 #include <functional>
 #include <memory>
@@ -57,7 +57,6 @@ class PlaybackDock : public QWidget {
 
   const FlightWorker* worker() const { return worker_.get(); }
   const std::optional<FlightSnapshot>& snapshot() const { return snapshot_; }  // as last drawn
-  InjectTool& inject_tool() { return tool_; }
   PlaybackTimeline& timeline() { return *timeline_; }
   QString status_text() const;
 
@@ -72,7 +71,7 @@ class PlaybackDock : public QWidget {
   std::string course_dir_;
   std::unique_ptr<FlightWorker> worker_;
   std::optional<FlightSnapshot> snapshot_;
-  InjectTool tool_;
+  ClickTool tool_;  // the inject tool: drops at the aircraft's height
   double time_ = 0.0;
   bool playing_ = false;
   bool chase_ = false;

@@ -94,4 +94,10 @@ class TracePlayer {
   float max_g_ = 0.0f, max_h_ = 0.0f, max_f_ = 0.0f;
 };
 
+// Whole expansions, as the debugger docks step: an expansion is a `closed` event and the `opened` /
+// `reopened` events it caused, so stepping forwards stops before the next `closed` event and stepping
+// back lands just before the undone one. Both return the expansions actually stepped.
+int step_expansions(TracePlayer& player, int expansions);
+int step_back_expansions(TracePlayer& player, int expansions);
+
 }  // namespace slalom::ui

@@ -10,6 +10,7 @@
 
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace slalom::ui {
 
@@ -33,6 +34,9 @@ struct TraceOverlayOptions {
   bool points = true;  // open (opaque) and closed (faded) nodes
   bool tree = false;   // a segment from every seen node to its parent (the local planner's motion tree)
 };
+
+// Depth of every seen node in the tree at the cursor (the root 0), -1 for unseen nodes.
+std::vector<int> trace_depths(const TracePlayer& player);
 
 // `positions[i]` is where node i of the trace is drawn (a lattice cell centre, a primitive's end).
 Overlays trace_overlays(const TracePlayer& player, std::span<const Eigen::Vector3f> positions,

@@ -1,0 +1,282 @@
+#include "slalom/ui/local_search_debugger.hpp"
+
+#include "slalom/scene/course_flight.hpp"
+
+#include "slalom/planning/dubins_airplane.hpp"
+#include "slalom/planning/primitive_generator.hpp"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <numbers>
+
+namespace slalom::ui {
+
+using planning::LocalHeuristic;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr LocalHeuristic kHeuristics[] = {LocalHeuristic::h2, LocalHeuristic::h1, LocalHeuristic::euclidean};
+constexpr LocalColourBy kColours[] = {LocalColourBy::depth, LocalColourBy::h, LocalColourBy::reference};
+
+QString status_name(planning::SearchStatus s) {
+  switch (s) {
+    case planning::SearchStatus::running: return "running";
+    case planning::SearchStatus::found: return "found";
+    case planning::SearchStatus::unreachable: return "unreachable";
+    case planning::SearchStatus::stopped: return "stopped (expansion bound)";
+    case planning::SearchStatus::invalid_start: return "invalid start";
+  }
+  return "?";
+}
+
+}  // namespace
+
+LocalSearchDebugger::LocalSearchDebugger(ShowOverlays show, QWidget* parent)
+    : QWidget(parent),
+      show_(std::move(show)),
+      pick_tool_([this](Viewport& view, const QPointF& at) {
+        if (!recording_) return false;
+        const Ray ray = view.pick_ray(at);
+        pick(ray.origin, ray.direction);
+        return true;
+      }),
+      timer_(new QTimer(this)) {
+  heuristic_box_ = new QComboBox;
+  for (const LocalHeuristic h : kHeuristics) heuristic_box_->addItem(QString::fromUtf8(to_string(h).data()));
+  colour_box_ = new QComboBox;
+  for (const LocalColourBy c : kColours) colour_box_->addItem(QString("colour by ") + to_string(c).data());
+  auto* search_button = new QPushButton(tr("Search"));
+  auto* reset_button = new QPushButton(tr("Reset"));
+  auto* back_button = new QPushButton(tr("Step Back"));
+  auto* step_button = new QPushButton(tr("Step"));
+  auto* step_n_button = new QPushButton(tr("Step xN"));
+  run_button_ = new QPushButton(tr("Run"));
+  run_button_->setCheckable(true);
+  step_count_ = new QSpinBox;
+  step_count_->setRange(1, 100000);
+  step_count_->setValue(10);
+  speed_ = new QSpinBox;
+  speed_->setRange(1, 100000);
+  speed_->setValue(20);
+  speed_->setSuffix(tr(" exp/s"));
+  node_box_ = new QSpinBox;
+  node_box_->setRange(-1, 0);
+  node_box_->setValue(-1);
+  node_box_->setPrefix(tr("node "));
+  node_box_->setSpecialValueText(tr("no node picked"));
+  timeline_ = new QSlider(Qt::Horizontal);
+  timeline_->setRange(0, 0);
+  status_ = new QLabel(tr("No search yet."));
+  node_ = new QLabel;
+  legend_ = new QLabel;
+  legend_->setWordWrap(true);
+  for (QLabel* l : {status_, node_}) l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* top = new QHBoxLayout;
+  for (QWidget* w : std::initializer_list<QWidget*>{heuristic_box_, search_button, colour_box_, node_box_}) top->addWidget(w);
+  auto* controls = new QHBoxLayout;
+  for (QWidget* w : std::initializer_list<QWidget*>{reset_button, back_button, step_button, step_n_button, step_count_, run_button_, speed_})
+    controls->addWidget(w);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(top);
+  layout->addLayout(controls);
+  layout->addWidget(timeline_);
+  layout->addWidget(legend_);
+  layout->addWidget(status_);
+  layout->addWidget(node_);
+
+  connect(search_button, &QPushButton::clicked, this, [this] { search(); });
+  connect(reset_button, &QPushButton::clicked, this, &LocalSearchDebugger::reset);
+  connect(back_button, &QPushButton::clicked, this, [this] { step_back(1); });
+  connect(step_button, &QPushButton::clicked, this, [this] { step(1); });
+  connect(step_n_button, &QPushButton::clicked, this, [this] { step(step_count_->value()); });
+  connect(run_button_, &QPushButton::toggled, this, &LocalSearchDebugger::set_running);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
+    if (recording_ && static_cast<std::size_t>(v) != recording_->player().cursor()) seek(static_cast<std::size_t>(v));
+  });
+  connect(colour_box_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
+  connect(node_box_, &QSpinBox::valueChanged, this, [this](int v) {
+    select_node(v < 0 ? TracePlayer::kNoNode : static_cast<std::uint32_t>(v));
+  });
+  timer_->setInterval(20);
+  connect(timer_, &QTimer::timeout, this, [this] {
+    step(std::max(1, static_cast<int>(std::lround(speed_->value() * timer_->interval() / 1000.0))));
+    if (!recording_ || recording_->player().at_end()) run_button_->setChecked(false);
+  });
+  refresh();
+}
+
+LocalSearchDebugger::~LocalSearchDebugger() = default;
+
+void LocalSearchDebugger::set_course(const scene::Course& course, const std::string& course_dir) {
+  set_running(false);
+  recording_.reset();
+  selected_ = TracePlayer::kNoNode;
+  environment_ = std::make_unique<scene::Environment>(course, course_dir);
+  const auto model = scene::make_aircraft_model(course.aircraft.model, course.aircraft);
+  table_.emplace(planning::generate_primitives(*model));
+  limits_ = model->limits();
+  course_ = course;
+  refresh();
+}
+
+LocalHeuristic LocalSearchDebugger::heuristic() const { return kHeuristics[std::max(0, heuristic_box_->currentIndex())]; }
+LocalColourBy LocalSearchDebugger::colour_by() const { return kColours[std::max(0, colour_box_->currentIndex())]; }
+
+void LocalSearchDebugger::set_heuristic(LocalHeuristic h) {
+  heuristic_box_->setCurrentIndex(static_cast<int>(std::find(std::begin(kHeuristics), std::end(kHeuristics), h) - std::begin(kHeuristics)));
+}
+
+void LocalSearchDebugger::set_colour_by(LocalColourBy by) {
+  colour_box_->setCurrentIndex(static_cast<int>(std::find(std::begin(kColours), std::end(kColours), by) - std::begin(kColours)));
+}
+
+bool LocalSearchDebugger::search() {
+  const auto query = course_ ? course_local_query(*course_, heuristic()) : std::nullopt;
+  if (!query || !environment_) {
+    status_->setText(course_ ? tr("The course has no gate to search to.") : tr("No course to search."));
+    return false;
+  }
+  set_running(false);
+  recording_ = std::make_unique<LocalSearchRecording>(*table_, *environment_, limits_, *query);
+  selected_ = TracePlayer::kNoNode;
+  timeline_->setRange(0, static_cast<int>(recording_->player().size()));
+  {
+    const QSignalBlocker block(node_box_);
+    node_box_->setRange(-1, static_cast<int>(recording_->positions().size()) - 1);
+    node_box_->setValue(-1);
+  }
+  refresh();
+  return true;
+}
+
+void LocalSearchDebugger::step(int expansions) {
+  if (!recording_) return;
+  step_expansions(recording_->player(), expansions);
+  refresh();
+}
+
+void LocalSearchDebugger::step_back(int expansions) {
+  if (!recording_) return;
+  step_back_expansions(recording_->player(), expansions);
+  refresh();
+}
+
+void LocalSearchDebugger::reset() {
+  set_running(false);
+  seek(0);
+}
+
+void LocalSearchDebugger::seek(std::size_t cursor) {
+  if (!recording_) return;
+  recording_->player().seek(cursor);
+  refresh();
+}
+
+void LocalSearchDebugger::set_running(bool running) {
+  if (running && recording_ && !recording_->player().at_end())
+    timer_->start();
+  else
+    timer_->stop();
+  if (run_button_->isChecked() != timer_->isActive()) run_button_->setChecked(timer_->isActive());
+  run_button_->setText(timer_->isActive() ? tr("Pause") : tr("Run"));
+}
+
+void LocalSearchDebugger::set_speed(int expansions_per_second) { speed_->setValue(expansions_per_second); }
+
+void LocalSearchDebugger::select_node(std::uint32_t node) {
+  selected_ = recording_ && node < recording_->positions().size() ? node : TracePlayer::kNoNode;
+  const QSignalBlocker block(node_box_);
+  node_box_->setValue(selected_ == TracePlayer::kNoNode ? -1 : static_cast<int>(selected_));
+  refresh();
+}
+
+void LocalSearchDebugger::pick(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+  if (recording_) select_node(recording_->nearest_node(origin, direction));
+}
+
+QString LocalSearchDebugger::status_text() const { return status_->text(); }
+QString LocalSearchDebugger::node_text() const { return node_->text(); }
+
+void LocalSearchDebugger::refresh() {
+  legend_->setText(tr("Motion tree: blue = low %1 ... red = high %1; open opaque (points: the queue), closed faded; "
+                      "green = goal region and heading; yellow = path; white = picked node; * = current node.")
+                       .arg(to_string(colour_by()).data()));
+  if (!recording_) {
+    node_->clear();
+    if (show_) show_({});
+    return;
+  }
+  const TracePlayer& player = recording_->player();
+  {
+    const QSignalBlocker block(timeline_);
+    timeline_->setValue(static_cast<int>(player.cursor()));
+  }
+  const TraceCounts& c = player.counts();
+  const planning::LocalPlanner& planner = recording_->planner();
+  const std::uint32_t root = 0;
+  status_->setText(tr("event %1 / %2 | expanded %3, generated %4 | queue %5, closed %6 | %7 search %8: %9 ms | "
+                      "reference length start to goal %10 m")
+                       .arg(player.cursor())
+                       .arg(player.size())
+                       .arg(c.expanded)
+                       .arg(c.generated)
+                       .arg(c.open)
+                       .arg(c.closed)
+                       .arg(to_string(recording_->query().settings.heuristic).data())
+                       .arg(status_name(planner.status()))
+                       .arg(recording_->time_ms(), 0, 'f', 1)
+                       .arg(static_cast<double>(recording_->reference_length(root)), 0, 'f', 1));
+  const std::uint32_t shown = selected_ != TracePlayer::kNoNode ? selected_ : player.current_node();
+  if (shown == TracePlayer::kNoNode || player.node(shown).status == TraceNodeStatus::unseen) {
+    node_->setText(shown == TracePlayer::kNoNode ? tr("No node expanded yet.") : tr("node %1 is not seen yet at this event").arg(shown));
+  } else {
+    const TraceNodeState& s = player.node(shown);
+    const planning::LocalState& st = planner.nodes()[shown].state;
+    const planning::AircraftState& a = st.aircraft;
+    const planning::Pose& goal = recording_->query().goal.pose;
+    QString primitive = tr("root");
+    if (st.primitive != nullptr) {
+      const planning::MotionPrimitive& m = *st.primitive;
+      primitive = tr("primitive: length %1 m, %2 s, from roll %3 / pitch %4 deg, turns %5 deg, ends at roll %6 / pitch %7 deg")
+                      .arg(m.length, 0, 'f', 1)
+                      .arg(m.duration, 0, 'f', 1)
+                      .arg(m.start.roll * kRadToDeg, 0, 'f', 0)
+                      .arg(m.start.pitch * kRadToDeg, 0, 'f', 0)
+                      .arg(m.end.yaw * kRadToDeg, 0, 'f', 1)
+                      .arg(m.end.roll * kRadToDeg, 0, 'f', 0)
+                      .arg(m.end.pitch * kRadToDeg, 0, 'f', 0);
+    }
+    node_->setText(tr("node %1 (%2): (%3, %4, %5) yaw %6 pitch %7 roll %8 deg, t %9 s | g %10 h %11 (h1 %12, h2 %13, "
+                      "euclidean %14, reference %15) | parent %16\n%17")
+                       .arg(shown)
+                       .arg(s.status == TraceNodeStatus::open ? tr("open") : tr("closed"))
+                       .arg(a.position.x(), 0, 'f', 1)
+                       .arg(a.position.y(), 0, 'f', 1)
+                       .arg(a.position.z(), 0, 'f', 1)
+                       .arg(a.yaw * kRadToDeg, 0, 'f', 1)
+                       .arg(a.pitch * kRadToDeg, 0, 'f', 1)
+                       .arg(a.roll * kRadToDeg, 0, 'f', 1)
+                       .arg(a.time, 0, 'f', 1)
+                       .arg(static_cast<double>(s.g), 0, 'f', 1)
+                       .arg(static_cast<double>(s.h), 0, 'f', 1)
+                       .arg(planning::h1_heuristic(st.pose(), goal, limits_), 0, 'f', 1)
+                       .arg(planning::h2_heuristic(st.pose(), goal, limits_), 0, 'f', 1)
+                       .arg(planning::euclidean_heuristic(st.pose(), goal), 0, 'f', 1)
+                       .arg(static_cast<double>(recording_->reference_length(shown)), 0, 'f', 1)
+                       .arg(s.parent == TracePlayer::kNoNode ? tr("none") : QString::number(s.parent))
+                       .arg(primitive));
+  }
+  if (show_) show_(local_search_overlays(*recording_, colour_by(), selected_));
+}
+
+}  // namespace slalom::ui
