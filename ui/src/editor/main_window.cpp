@@ -8,6 +8,7 @@
 #include "slalom/ui/gate_list.hpp"
 #include "slalom/ui/problems_panel.hpp"
 #include "slalom/ui/property_panel.hpp"
+#include "slalom/ui/lattice_inspector_dock.hpp"
 #include "slalom/ui/local_search_debugger.hpp"
 #include "slalom/ui/playback_dock.hpp"
 #include "slalom/ui/search_debugger.hpp"
@@ -273,6 +274,23 @@ void MainWindow::build_actions() {
     viewport_->set_tool(debugger->pick_tool());
     debugger->search();
   })->setObjectName("debug_local_search");
+  // The lattice inspector: clicks in the view pick a cell while it is open.
+  plan_menu->addAction(tr("&Inspect Lattice"), this, [this] {
+    auto* dock = findChild<QDockWidget*>("lattice_inspector_dock");
+    if (dock == nullptr) {
+      dock = new QDockWidget(tr("Lattice Inspector"), this);
+      dock->setObjectName("lattice_inspector_dock");
+      dock->setWidget(new LatticeInspectorDock([this](Overlays o) { viewport_->set_overlays(std::move(o)); }));
+      addDockWidget(Qt::RightDockWidgetArea, dock);
+      connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (!visible) viewport_->set_tool(tool_);
+      });
+    }
+    auto* inspector = static_cast<LatticeInspectorDock*>(dock->widget());
+    inspector->set_course(document_.course());
+    dock->show();
+    viewport_->set_tool(inspector->pick_tool());
+  })->setObjectName("inspect_lattice");
   // Playback with obstacle injection (docs/debugger.md): flies the course as it is now on a worker thread.
   plan_menu->addAction(tr("Fly and Play &Back"), this, [this] {
     auto* dock = findChild<QDockWidget*>("playback_dock");
