@@ -4,11 +4,24 @@
 #include "command.hpp"
 #include "course_job.hpp"
 
+#include "slalom/ui/global_search_recording.hpp"
+#include "slalom/ui/lattice_inspector.hpp"
+#include "slalom/ui/local_search_recording.hpp"
 #include "slalom/ui/offscreen_context.hpp"
+#include "slalom/ui/search_debugger.hpp"
+#include "slalom/ui/trace_player_overlays.hpp"
+
+#include "slalom/scene/environment.hpp"
+
+#include "slalom/planning/primitive_generator.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
+#include <optional>
+#include <tuple>
 
 namespace slalom::app {
 
@@ -52,15 +65,80 @@ ui::Overlays flight_overlays(const scene::CourseFlight& flight) {
   return overlays;
 }
 
+enum class RenderMode { flight, search_global, search_local, inspector };
+
+RenderMode parse_mode(const std::string& text) {
+  if (text == "flight") return RenderMode::flight;
+  if (text == "search-global") return RenderMode::search_global;
+  if (text == "search-local") return RenderMode::search_local;
+  if (text == "inspector") return RenderMode::inspector;
+  throw UsageError{"--mode expects flight, search-global, search-local or inspector, got '" + text + "'"};
+}
+
+// The cursor `at` (a fraction of the trace's events) in a player.
+void seek_fraction(ui::TracePlayer& player, double at) {
+  player.seek(static_cast<std::size_t>(std::lround(at * static_cast<double>(player.size()))));
+}
+
+// The global debugger's view: open/closed nodes coloured by f, the path once found.
+ui::Overlays global_search_overlays(const scene::Course& course, const std::string& course_path,
+                                    const scene::FlightOptions& options, double at) {
+  const scene::Environment environment(course, std::filesystem::path(course_path).parent_path(), options.environment);
+  planning::GlobalPlanRequest request = ui::global_request(course, environment, options.global.heuristic);
+  request.settings = options.global;
+  planning::GlobalPlanner planner;
+  const planning::GlobalPlanContext context(request, planner.table_for(request));
+  planning::GlobalSearch search;
+  ui::RecordedGlobalSearch recorded = ui::record_global_search(search, context);
+  ui::TracePlayer player(std::move(recorded.trace));
+  seek_fraction(player, at);
+  std::cout << "global search: " << player.counts().expanded << " of " << search.stats().expanded << " expansions\n";
+  return ui::trace_overlays(player, recorded.positions, {ui::TraceColourBy::f, true, false});
+}
+
+// The local debugger's view: start to the first gate, the motion tree coloured by depth.
+ui::Overlays local_search_overlays(const scene::Course& course, const std::string& course_path,
+                                   const scene::FlightOptions& options, double at) {
+  const auto query = ui::course_local_query(course, planning::LocalHeuristic::h2);
+  if (!query) throw UsageError{"--mode search-local needs a course with a gate"};
+  const scene::Environment environment(course, std::filesystem::path(course_path).parent_path(), options.environment);
+  const auto model = scene::make_aircraft_model(options.aircraft_model.value_or(course.aircraft.model), course.aircraft);
+  const planning::PrimitiveTable table = planning::generate_primitives(*model);
+  ui::LocalSearchRecording recording(table, environment, model->limits(), *query);
+  seek_fraction(recording.player(), at);
+  std::cout << "local search: " << recording.player().counts().expanded << " of "
+            << recording.planner().stats().expanded << " expansions\n";
+  return ui::local_search_overlays(recording, ui::LocalColourBy::depth);
+}
+
+// The inspector at the start cell, parent the start heading rounded to one of the 8 horizontal
+// directions, the cost-to-go slice in the start's horizontal plane; framed on the slice.
+std::pair<ui::Overlays, ui::Camera> inspector_view(const scene::Course& course, const scene::FlightOptions& options,
+                                                   ui::ViewPreset preset, const ui::ViewSize& size) {
+  ui::LatticeInspector inspector(course.world.min, course.world.max, scene::aircraft_limits(course.aircraft),
+                                 options.global.region);
+  inspector.set_policy(options.global.policy);
+  inspector.set_cell_at(course.start.position);
+  const double octant = std::round(course.start.yaw_deg / 45.0) * std::numbers::pi / 4.0;
+  inspector.set_parent({static_cast<int>(std::lround(std::cos(octant))), static_cast<int>(std::lround(std::sin(octant))), 0});
+  const ui::CostSlice slice = inspector.slice(2, 0);
+  const Eigen::Vector3d centre = inspector.geometry().centre(inspector.cell());
+  const Eigen::Vector3d half = (slice.radius + 1) * inspector.geometry().cell_size;
+  return {inspector.overlays(&slice), ui::fit_camera(Eigen::AlignedBox3d(centre - half, centre + half), preset, size.aspect())};
+}
+
 int run_render(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
-  flags.insert({"--out", "--size", "--view"});
+  flags.insert({"--out", "--size", "--view", "--mode", "--at"});
   const Args args(raw, flags, {"--no-path"});
   const std::string path = args.positional_at(0, "COURSE");
   if (args.positional().size() > 1) throw UsageError{"unexpected argument '" + args.positional()[1] + "'"};
   const std::string out = args.required("--out");
   const ui::ViewSize size = parse_size(args.value_or("--size", "1280x720"));
   const ui::ViewPreset view = parse_view(args.value_or("--view", "iso"));
+  const RenderMode mode = parse_mode(args.value_or("--mode", "flight"));
+  const double at = args.number("--at", 1.0);
+  if (!(at >= 0.0 && at <= 1.0)) throw UsageError{"--at expects a fraction of the search from 0 to 1"};
 
   const scene::FlightOptions options = flight_options(args);
 
@@ -70,12 +148,27 @@ int run_render(std::span<const std::string_view> raw) {
   for (const std::string& problem : scene.problems) std::cerr << problem << "\n";
   if (!scene.problems.empty()) return kExitBadInput;  // a mesh or map file that cannot be read
   ui::Overlays overlays;
-  if (!args.has("--no-path")) {
-    const auto flight = fly_or_report(*course, path, options);
-    if (!flight) return kExitBadInput;
-    overlays = flight_overlays(*flight);
+  std::optional<ui::Camera> camera;
+  try {
+    switch (mode) {
+      case RenderMode::flight:
+        if (!args.has("--no-path")) {
+          const auto flight = fly_or_report(*course, path, options);
+          if (!flight) return kExitBadInput;
+          overlays = flight_overlays(*flight);
+        }
+        break;
+      case RenderMode::search_global: overlays = global_search_overlays(*course, path, options, at); break;
+      case RenderMode::search_local: overlays = local_search_overlays(*course, path, options, at); break;
+      case RenderMode::inspector: std::tie(overlays, camera) = inspector_view(*course, options, view, size); break;
+    }
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "slalom render: " << path << ": " << e.what() << "\n";
+    return kExitBadInput;
   }
-  const QImage image = ui::render_image(scene, overlays, view, size);
+  const QImage image = camera ? ui::render_image(scene, overlays, *camera, size) : ui::render_image(scene, overlays, view, size);
   if (!image.save(QString::fromStdString(out), "PNG")) {
     std::cerr << "slalom render: " << out << ": cannot write the PNG file\n";
     return kExitBadInput;
@@ -87,13 +180,23 @@ int run_render(std::span<const std::string_view> raw) {
 const bool registered = register_command({
     "render",
     "draw the 3D view of a course to a PNG, headless",
-    "usage: slalom render COURSE --out FILE.png [--size WxH] [--view iso|top|side]\n\n"
+    "usage: slalom render COURSE --out FILE.png [--size WxH] [--view iso|top|side]\n"
+    "                     [--mode flight|search-global|search-local|inspector] [--at FRACTION]\n\n"
     "Renders COURSE offscreen (OpenGL through EGL on Mesa's surfaceless platform: no X server or DISPLAY\n"
     "needed) with the renderer of slalom-studio, framed from the chosen view, and writes a PNG.\n"
     "  --size WxH   image size in pixels (default 1280x720)\n"
     "  --view V     iso (default: from the south-west, above), top (north up) or side (from the south)\n"
     "  --no-path    draw the course only; by default it is planned and flown first and the global lattice\n"
-    "               path (cyan) and the flown trajectory (yellow) are drawn\n\n"
+    "               path (cyan) and the flown trajectory (yellow) are drawn\n"
+    "  --mode M     what is drawn over the course (the debugger's views, docs/debugger.md):\n"
+    "                 flight (default) the flight as above\n"
+    "                 search-global  the global A* replayed to --at: open and closed nodes coloured by f\n"
+    "                                (blue low, red high), the path once found\n"
+    "                 search-local   the local best-first search from the start to the first gate replayed\n"
+    "                                to --at: the motion tree coloured by depth, the queue, the goal region\n"
+    "                 inspector      the lattice inspector at the start cell (parent: the start heading):\n"
+    "                                allowed moves, turning circles, the cost-to-go slice; framed on it\n"
+    "  --at F       how far into the recorded search, 0 (start) to 1 (finished, default)\n\n"
     + std::string(kFlightOptionsHelp) + "\n"
     "Exits 0 on success, 2 on a bad course (or a mesh or map it references), bad options or an unwritable\n"
     "output file.\n",

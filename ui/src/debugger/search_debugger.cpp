@@ -1,5 +1,7 @@
 #include "slalom/ui/search_debugger.hpp"
 
+#include "slalom/ui/global_search_recording.hpp"
+
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -12,7 +14,6 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -152,17 +153,10 @@ bool SearchDebugger::search() {
     status_->setText(tr("Cannot search: %1").arg(e.what()));
     return false;
   }
-  planning::SearchTrace trace;
-  search_.set_trace(&trace);
-  const auto t0 = std::chrono::steady_clock::now();
-  search_.reset(context_->problem());
-  search_.run();
-  search_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  search_.set_trace(nullptr);
-  positions_.clear();
-  positions_.reserve(search_.nodes().size());
-  for (const auto& n : search_.nodes()) positions_.push_back(context_->geometry().centre(n.state.cell()).cast<float>());
-  player_.emplace(std::move(trace));
+  RecordedGlobalSearch recorded = record_global_search(search_, *context_);
+  search_ms_ = recorded.time_ms;
+  positions_ = std::move(recorded.positions);
+  player_.emplace(std::move(recorded.trace));
   timeline_->setRange(0, static_cast<int>(player_->size()));
   refresh();
   return true;

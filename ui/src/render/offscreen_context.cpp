@@ -120,11 +120,15 @@ QImage OffscreenContext::read_image() {
 }
 
 QImage render_image(const RenderScene& scene, const Overlays& overlays, ViewPreset preset, const ViewSize& size) {
+  return render_image(scene, overlays, fit_camera(course_extent(scene.course), preset, size.aspect()), size);
+}
+
+QImage render_image(const RenderScene& scene, const Overlays& overlays, const Camera& camera, const ViewSize& size) {
   OffscreenContext context(size, kScreenshotSamples);
   Renderer renderer;  // destroyed before the context
   renderer.set_scene(scene);
   renderer.set_overlays(overlays);
-  renderer.render(fit_camera(course_extent(scene.course), preset, size.aspect()), size);
+  renderer.render(camera, size);
   return context.read_image();
 }
 

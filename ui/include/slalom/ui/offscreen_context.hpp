@@ -43,5 +43,7 @@ class OffscreenContext {
 
 // The view the CLI renders: the course framed from `preset`, with the overlays, as an image.
 QImage render_image(const RenderScene& scene, const Overlays& overlays, ViewPreset preset, const ViewSize& size);
+// The same from a given camera (slalom render --mode inspector frames the inspected cell).
+QImage render_image(const RenderScene& scene, const Overlays& overlays, const Camera& camera, const ViewSize& size);
 
 }  // namespace slalom::ui
