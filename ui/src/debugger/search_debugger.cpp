@@ -1,6 +1,7 @@
 #include "slalom/ui/search_debugger.hpp"
 
 #include "slalom/ui/global_search_recording.hpp"
+#include "slalom/ui/table_one_chart.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -86,6 +87,7 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   table_->setHorizontalHeaderLabels({tr("heuristic"), tr("expanded"), tr("revisited"), tr("generated"), tr("cost m"), tr("time ms")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  chart_ = new TableOneChart;
 
   auto* top = new QHBoxLayout;
   top->addWidget(heuristic_box_);
@@ -103,6 +105,7 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   layout->addWidget(status_);
   layout->addWidget(node_);
   layout->addWidget(table_);
+  layout->addWidget(chart_);
 
   connect(search_button, &QPushButton::clicked, this, [this] { search(); });
   connect(compare_button, &QPushButton::clicked, this, &SearchDebugger::compare);
@@ -202,6 +205,7 @@ void SearchDebugger::compare() {
     return;
   }
   table_->setRowCount(0);
+  std::vector<TableOneRow> rows;
   for (const GlobalHeuristicKind k : kHeuristics) {
     const planning::GlobalPlanResult r = planner_.plan(global_request(*course_, *environment_, k));
     const int row = table_->rowCount();
@@ -211,6 +215,8 @@ void SearchDebugger::compare() {
                             r.status == planning::SearchStatus::found ? QString::number(r.cost, 'f', 1) : status_name(r.status),
                             QString::number(r.time_ms, 'f', 1)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    rows.push_back({cells[0], r.stats.expanded, r.stats.revisited, r.time_ms});
+    chart_->set_rows(rows);
   }
 }
 

@@ -25,6 +25,8 @@ class QTimer;
 
 namespace slalom::ui {
 
+class TableOneChart;
+
 // The request the global planner gets for a course: its world, start and gates (normals from yaw and
 // pitch), the known obstacles of `space`.
 planning::GlobalPlanRequest global_request(const scene::Course& course, const planning::SpaceQuery& space,
@@ -33,7 +35,7 @@ planning::GlobalPlanRequest global_request(const scene::Course& course, const pl
 // The global A* debugger: searches the course once with a trace, then replays it under the user's
 // control (step, step xN, back, run/pause at a speed, reset, a timeline slider) and shows the replayed
 // open/closed sets, the current node and the path through `show` (the viewport's overlays). "Compare"
-// runs the query with each heuristic and fills a Table I.
+// runs the query with each heuristic and fills a Table I and its chart, row by row.
 class SearchDebugger : public QWidget {
   Q_OBJECT
 
@@ -58,6 +60,7 @@ class SearchDebugger : public QWidget {
   const TracePlayer* player() const { return player_ ? &*player_ : nullptr; }
   const planning::GlobalSearch& global_search() const { return search_; }
   QTableWidget* table() const { return table_; }
+  TableOneChart* chart() const { return chart_; }
   QString status_text() const;
   QString node_text() const;
 
@@ -85,6 +88,7 @@ class SearchDebugger : public QWidget {
   QLabel* node_;
   QLabel* legend_;
   QTableWidget* table_;
+  TableOneChart* chart_;
   QTimer* timer_;
 };
 
