@@ -55,6 +55,8 @@ Overlays trace_overlays(const TracePlayer& player, std::span<const Eigen::Vector
   if (options.points) {
     o.points.reserve(seen);
     o.point_rgba.reserve(seen);
+    // Dense sets overlap anyway, and smaller points cost a software rasteriser less while scrubbing.
+    o.point_size_px = seen < 8000 ? 6.0f : seen < 30000 ? 4.0f : 3.0f;
   }
   if (options.tree) {
     o.segments.reserve(2 * seen);
