@@ -2,6 +2,10 @@
 
 #include <chrono>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace slalom::ui {
 
 FlightWorker::FlightWorker(MakeSession make) : thread_([this, make = std::move(make)] { run(make); }) {}
@@ -49,6 +53,9 @@ void FlightWorker::publish(const FlightSession& session) {
 }
 
 void FlightWorker::run(MakeSession make) {
+  // Lower this thread's priority (on Linux a nice value is per thread): on a busy machine the scheduler
+  // then runs the GUI thread first, so planning delays the flight, never the event loop.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), getpriority(PRIO_PROCESS, 0) + 5);
   std::unique_ptr<FlightSession> session;
   try {
     session = make();
