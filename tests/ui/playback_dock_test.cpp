@@ -71,6 +71,8 @@ TEST(PlaybackDock, InjectingDuringPlaybackMakesAReplanWhoseFlownPathAvoidsTheObs
   EXPECT_GT(min_distance(done, done.injected[0].shape), 1.0);
   // The timeline marks the detour; playback stopped at the end of the flight.
   EXPECT_GE(v.dock.timeline().markers().size(), 2u);
+  ASSERT_EQ(v.dock.timeline().sensing_times().size(), 1u);
+  EXPECT_GE(v.dock.timeline().sensing_times()[0], injected_at);
   EXPECT_DOUBLE_EQ(v.dock.time(), done.flown.trajectory.back().t);
   EXPECT_TRUE(v.dock.status_text().contains("injected 1 (1 sensed)"));
 }

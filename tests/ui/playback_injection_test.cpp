@@ -62,6 +62,8 @@ TEST(PlaybackInjection, AnObstacleDroppedAheadIsSensedAndTheFlownPathAvoidsIt) {
   const FlightSnapshot after = session.snapshot();
   EXPECT_EQ(after.status, FlightStatus::ok) << after.reason;
   ASSERT_TRUE(after.injected[0].sensed);
+  ASSERT_EQ(after.sensed_at.size(), 1u);  // sensed once, about 60 m (30 s at 2 m/s) before reaching it
+  EXPECT_GT(after.sensed_at[0], before.time);
   EXPECT_TRUE(replanned_after(after, before.time));
   // Samples are 0.5 s (1 m) apart: a path touching the sphere would show a sample within a metre of it.
   EXPECT_GT(min_distance(after.flown.trajectory, sphere, 0.0), 1.0);

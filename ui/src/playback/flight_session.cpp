@@ -11,6 +11,19 @@ namespace slalom::ui {
 
 namespace rt = planning::runtime;
 
+namespace {
+
+// Unknown obstacles the runtime has sensed so far, the course's and the injected ones.
+std::size_t sensed_count(const scene::Course& course, const InjectableWorld& world) {
+  const auto unknown = static_cast<std::size_t>(
+      std::count_if(course.obstacles.begin(), course.obstacles.end(), [](const scene::Obstacle& o) { return !o.known; }));
+  const auto injected = world.injected();
+  return unknown - world.environment().unsensed().size() +
+         static_cast<std::size_t>(std::count_if(injected.begin(), injected.end(), [](const InjectedObstacle& o) { return o.sensed; }));
+}
+
+}  // namespace
+
 FlightSession::FlightSession(const scene::Course& course, const std::filesystem::path& course_dir,
                              const scene::FlightOptions& options)
     : course_(course),
@@ -21,12 +34,22 @@ FlightSession::FlightSession(const scene::Course& course, const std::filesystem:
       local_(table_, model_->limits()),
       runtime_(*model_, global_, local_, options.runtime) {
   runtime_.reset(scene::runtime_problem(course_, *world_));
+  sensed_ = sensed_count(course_, *world_);  // what the first sensing at the start found
+  if (sensed_ > 0) sensed_at_.push_back(0.0);
 }
 
-rt::FlightStatus FlightSession::step() { return runtime_.step(); }
+
+rt::FlightStatus FlightSession::step() {
+  const double t = time();  // the runtime senses at the start of a step
+  const rt::FlightStatus status = runtime_.step();
+  const std::size_t sensed = sensed_count(course_, *world_);
+  if (sensed > sensed_) sensed_at_.push_back(t);
+  sensed_ = sensed;
+  return status;
+}
 
 rt::FlightStatus FlightSession::advance_to(double t) {
-  while (!finished() && time() < t) runtime_.step();
+  while (!finished() && time() < t) step();
   return runtime_.result().status;
 }
 
@@ -48,6 +71,7 @@ FlightSnapshot FlightSession::snapshot() const {
   s.emergency = r.emergency.value_or(runtime_.emergency_plan());
   s.injected = world_->injected();
   s.unsensed = world_->environment().unsensed();
+  s.sensed_at = sensed_at_;
   return s;
 }
 

@@ -207,6 +207,7 @@ void PlaybackDock::draw() {
   Playback playback(s.flown, course_->aircraft.sensor_range);
   timeline_->set_span(0.0, std::max(flown_until(s), 1e-3), flown_until(s));
   timeline_->set_markers(playback.markers());
+  timeline_->set_sensing_times(s.sensed_at);
   timeline_->set_time(time_);
   status_->setText(status_text());
   if (viewport_ == nullptr) return;

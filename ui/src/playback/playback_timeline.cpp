@@ -32,6 +32,11 @@ void PlaybackTimeline::set_time(double t) {
   update();
 }
 
+void PlaybackTimeline::set_sensing_times(std::vector<double> times) {
+  sensing_ = std::move(times);
+  update();
+}
+
 void PlaybackTimeline::set_markers(std::vector<PlaybackMarker> markers) {
   markers_ = std::move(markers);
   update();
@@ -55,6 +60,8 @@ void PlaybackTimeline::paintEvent(QPaintEvent*) {
     p.setPen(QPen(colour(m.rgba), 2));
     p.drawLine(QPointF(x_at(m.t), 2), QPointF(x_at(m.t), height() - 2));
   }
+  p.setPen(QPen(QColor(230, 80, 230), 2));
+  for (const double t : sensing_) p.drawLine(QPointF(x_at(t), 0), QPointF(x_at(t), mid - 4));
   p.setPen(QPen(Qt::white, 2));
   p.drawLine(QPointF(x_at(time_), 0), QPointF(x_at(time_), height()));
 }

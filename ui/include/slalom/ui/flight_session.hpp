@@ -31,6 +31,7 @@ struct FlightSnapshot {
   planning::runtime::LoiterPlan emergency;             // the emergency plan kept up to date
   std::vector<InjectedObstacle> injected;
   std::vector<std::size_t> unsensed;  // the course's unknown obstacles not sensed yet
+  std::vector<double> sensed_at;      // times at which unknown obstacles (course or injected) were sensed
 };
 
 class FlightSession {
@@ -43,7 +44,7 @@ class FlightSession {
 
   // Steps the runtime until its time reaches `t` or the flight ends; returns the status.
   planning::runtime::FlightStatus advance_to(double t);
-  planning::runtime::FlightStatus step();
+  planning::runtime::FlightStatus step();  // one control step; notes when it sensed an obstacle
   double time() const { return runtime_.state().time; }
   bool finished() const { return runtime_.result().status != planning::runtime::FlightStatus::running; }
 
@@ -62,6 +63,8 @@ class FlightSession {
   planning::runtime::LatticeRoutePlanner global_;
   planning::runtime::LocalSearchPlanner local_;
   planning::runtime::FlightRuntime runtime_;
+  std::vector<double> sensed_at_;
+  std::size_t sensed_ = 0;
 };
 
 // The point `distance` metres along `path` past the point of it nearest to `position` (the path's end
