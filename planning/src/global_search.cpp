@@ -30,13 +30,22 @@ GlobalProblem::GlobalProblem(const LatticeOccupancy& occupancy, const SuccessorT
   start_ = state_of(query_.start, 0);
 
   const std::size_t n = query_.gates.size();
+  if (heuristic.kind() == GlobalHeuristicKind::obstacle_aware) {
+    // Each gate's queries come from the leg before it: focus its search on that leg's start.
+    cell_costs_.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const LatticeNode& gate = query_.gates[k];
+      const Eigen::Vector3i from = k == 0 ? query_.start.cell : query_.gates[k - 1].cell;
+      cell_costs_.emplace_back(occupancy, gate.cell, from);
+    }
+  }
   tail_.assign(n, 0.0);
   for (std::size_t k = n; k-- > 0;) {
     const LatticeNode& gate = query_.gates[k];
     double rest = move_length_[static_cast<std::size_t>(gate.direction.index())];
     if (k + 1 < n) {
-      const LatticeNode& next = query_.gates[k + 1];
-      rest += heuristic.leg(gate.cell + gate.direction.offset(), gate.direction, next.cell, next.direction) + tail_[k + 1];
+      const Eigen::Vector3i exit = gate.cell + gate.direction.offset();
+      rest += (g.contains(exit) ? leg_estimate(k + 1, exit, gate.direction) : 0.0) + tail_[k + 1];
     }
     tail_[k] = rest;
   }

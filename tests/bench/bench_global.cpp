@@ -1,4 +1,4 @@
-// slalom-bench global [--json] [--queries N]: the paper's Table I (Euclidean vs precomputed h* on a
+// slalom-bench global [--json] [--queries N] [--part table|growth]: the paper's Table I (Euclidean vs precomputed h* on a
 // 50^3 lattice with obstacles, random start and goal nodes from a fixed seed), the precompute time of
 // each table, how far the paper's outside-region rule overestimates, and how the cost grows with the
 // world (100^3, 200^3 corner to corner).
@@ -168,8 +168,12 @@ Admissibility paper_rule_admissibility(const CostToGoTable& small, const CostToG
 
 int run_global(std::span<const std::string_view> args, bool json) {
   int queries = 100;
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+  std::string part = "all";  // table | growth | all
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
     if (args[i] == "--queries") queries = std::stoi(std::string(args[i + 1]));
+    if (args[i] == "--part") part = std::string(args[i + 1]);
+  }
+  if (part == "growth") queries = 0;
   const std::string load = load_average();
 
   // Table I.
@@ -194,12 +198,14 @@ int run_global(std::span<const std::string_view> args, bool json) {
       {"precomputed-21", GlobalHeuristicKind::precomputed, 21},
       {"precomputed-admissible-9", GlobalHeuristicKind::precomputed_admissible, 9},
       {"precomputed-admissible-15", GlobalHeuristicKind::precomputed_admissible, 15},
+      {"obstacle-aware-9", GlobalHeuristicKind::obstacle_aware, 9},
   };
   std::map<int, std::shared_ptr<const CostToGoTable>> tables;
   std::vector<HeuristicRow> rows;
   std::vector<double> optimal(qs.size(), std::nan(""));  // -1: unreachable
   GlobalSearch search;
   for (const Variant& v : variants) {
+    if (part == "growth" && v.region != 9 && v.region != 21) continue;  // only the tables the admissibility check needs
     HeuristicRow row;
     row.name = v.name;
     std::shared_ptr<const CostToGoTable> table;
@@ -241,7 +247,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
     }
     std::cerr << "global: " << row.name << ": " << mean(row.expanded) << " expanded, " << mean(row.time_ms)
               << " ms mean\n";  // progress: the whole run takes minutes on a loaded machine
-    rows.push_back(std::move(row));
+    if (row.found > 0) rows.push_back(std::move(row));
   }
   const Admissibility adm = paper_rule_admissibility(*tables[9], *tables[21]);
 
@@ -249,6 +255,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
   std::vector<GrowthRow> growth;
   world.reset();
   for (const int n : {100, 200}) {
+    if (part == "table") break;
     const Eigen::Vector3d size = Eigen::Vector3d::Constant(n).cwiseProduct(cell);
     const BoxWorld space(Eigen::Vector3d::Zero(), size, obstacle_field(size));
     GlobalPlanRequest request;
@@ -258,7 +265,9 @@ int run_global(std::span<const std::string_view> args, bool json) {
     request.space = &space;
     request.settings.clearance_margin = kMargin;
     GlobalPlanner planner;
-    for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::precomputed, GlobalHeuristicKind::precomputed_admissible}) {
+    // Obstacle-aware first: peak RSS is a high-water mark, so its row shows its own peak.
+    for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::precomputed,
+                                           GlobalHeuristicKind::precomputed_admissible}) {
       if (n == 200 && kind == GlobalHeuristicKind::precomputed_admissible) continue;  // minutes on this machine
       request.settings.heuristic = kind;
       planner.table_for(request);  // precomputed once per planner, not part of the query

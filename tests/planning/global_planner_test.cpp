@@ -65,13 +65,13 @@ TEST(GlobalPlanner, EveryPolicyAndHeuristicFindsTheCourse) {
   double optimum = 0.0;
   for (const VerticalPolicy policy : {VerticalPolicy::successive, VerticalPolicy::alternating, VerticalPolicy::looping})
     for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::euclidean, GlobalHeuristicKind::precomputed_admissible,
-                                           GlobalHeuristicKind::precomputed}) {
+                                           GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::precomputed}) {
       c.request.settings.policy = policy;
       c.request.settings.heuristic = kind;
       const GlobalPlanResult r = planner.plan(c.request);
       ASSERT_EQ(r.status, SearchStatus::found) << to_string(policy) << " " << to_string(kind);
       if (kind == GlobalHeuristicKind::euclidean) optimum = r.cost;
-      if (kind == GlobalHeuristicKind::precomputed_admissible) {
+      if (kind == GlobalHeuristicKind::precomputed_admissible || kind == GlobalHeuristicKind::obstacle_aware) {
         EXPECT_NEAR(r.cost, optimum, 1e-6);
       } else {
         EXPECT_GE(r.cost, optimum - 1e-6);

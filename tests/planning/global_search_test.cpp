@@ -123,19 +123,20 @@ double path_cost(const Scenario& s, const std::vector<GlobalState>& path) {
 TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
   std::mt19937 rng(2024);
   int found = 0, unreachable = 0, runs = 0;
-  std::uint64_t expanded_euclid = 0, expanded_table = 0;
+  std::uint64_t expanded_euclid = 0, expanded_table = 0, expanded_obstacle = 0;
   for (const VerticalPolicy policy : {VerticalPolicy::successive, VerticalPolicy::alternating, VerticalPolicy::looping}) {
     const Eigen::Vector3d cell = lattice_cell_size(AircraftLimits{}, policy);
     const auto table = std::make_shared<const CostToGoTable>(5, policy, cell);
     const GlobalHeuristic euclid(GlobalHeuristicKind::euclidean, cell, nullptr);
     const GlobalHeuristic admissible(GlobalHeuristicKind::precomputed_admissible, cell, table);
     const GlobalHeuristic paper(GlobalHeuristicKind::precomputed, cell, table);
+    const GlobalHeuristic obstacle(GlobalHeuristicKind::obstacle_aware, cell, table);
     const int worlds = policy == VerticalPolicy::successive ? 120 : 50;
     for (int w = 0; w < worlds; ++w) {
       const Scenario s = random_scenario(rng, policy);
       const double truth = dijkstra_cost(s);
       ++runs;
-      for (const GlobalHeuristic* h : {&euclid, &admissible, &paper}) {
+      for (const GlobalHeuristic* h : {&euclid, &admissible, &paper, &obstacle}) {
         const GlobalProblem problem(*s.occupancy, *s.successors, *h, s.query);
         GlobalSearch search;
         search.reset(problem);
@@ -153,7 +154,9 @@ TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
         } else {
           EXPECT_NEAR(path_cost(s, path), truth, 1e-6) << to_string(h->kind()) << " world " << w;
         }
-        (h == &euclid ? expanded_euclid : expanded_table) += h == &paper ? 0 : search.stats().expanded;
+        if (h == &euclid) expanded_euclid += search.stats().expanded;
+        if (h == &admissible) expanded_table += search.stats().expanded;
+        if (h == &obstacle) expanded_obstacle += search.stats().expanded;
       }
       std::isinf(truth) ? ++unreachable : ++found;
     }
@@ -162,6 +165,7 @@ TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
   EXPECT_GT(found, 100);
   EXPECT_GT(unreachable, 0);
   EXPECT_LT(expanded_table, expanded_euclid);  // the table informs the search
+  EXPECT_LT(expanded_obstacle, expanded_table);  // and seeing the obstacles more so
 }
 
 // A fixed course: 30 x 30 x 10 cells, two walls, three gates.
@@ -212,7 +216,8 @@ TEST(GlobalSearch, GoldenExpansionCounts) {
   };
   for (const Golden& golden : {Golden{GlobalHeuristicKind::euclidean, 115776, 0, 132088},
                                Golden{GlobalHeuristicKind::precomputed, 19111, 43, 33825},
-                               Golden{GlobalHeuristicKind::precomputed_admissible, 25066, 0, 43486}}) {
+                               Golden{GlobalHeuristicKind::precomputed_admissible, 25066, 0, 43486},
+                               Golden{GlobalHeuristicKind::obstacle_aware, 11174, 0, 22202}}) {
     const GlobalHeuristic h(golden.kind, c.cell, table);
     const GlobalProblem problem(c.occupancy, c.successors, h, c.query);
     GlobalSearch search;

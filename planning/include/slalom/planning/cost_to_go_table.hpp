@@ -1,6 +1,7 @@
 #pragma once
 
 #include "slalom/planning/direction26.hpp"
+#include "slalom/planning/lattice_geometry.hpp"
 #include "slalom/planning/vertical_policy.hpp"
 
 #include <Eigen/Core>
@@ -56,10 +57,12 @@ class CostToGoTable {
 
   // An admissible estimate: exact inside the region. Outside, every path leaves the node's region through
   // a cell s of its boundary shell, so min over s of (cost to s, any arrival) + L(goal - s) is a lower
-  // bound, L a lower bound on lattice paths (lattice_metres); and it enters the goal's region through a
+  // bound, L a lower bound on lattice paths (lattice_metres()); and it enters the goal's region through a
   // shell cell s', so min over s' of L(s' - node) + (cost from s', any parent, to the goal with its
   // arrival) is one too. The larger of the two.
   double admissible_estimate(Direction26 parent, const Eigen::Vector3i& offset, Direction26 arrival) const;
+
+  double lattice_metres(const Eigen::Vector3i& cells) const { return planning::lattice_metres(cells, cell_size_); }
 
   // The half-width of the box the Dijkstra ran in (it is grown until it provably does not bind).
   int search_half_width() const { return half_width_; }
@@ -80,15 +83,6 @@ class CostToGoTable {
   double metres(const Eigen::Vector3i& cells) const {
     return cells.cast<double>().cwiseProduct(cell_size_).norm();
   }
-  // A lower bound on any lattice path over an offset, at least the Euclidean distance: each move's cost
-  // is the norm of its horizontal and vertical parts, so by Minkowski a path costs at least the norm of
-  // (the 2D octile distance of the horizontal offset, the vertical offset).
-  double lattice_metres(const Eigen::Vector3i& cells) const {
-    const double a = std::abs(cells.x()), b = std::abs(cells.y());
-    const double horizontal = (std::max(a, b) + (std::sqrt(2.0) - 1.0) * std::min(a, b)) * cell_size_.x();
-    return std::hypot(horizontal, cells.z() * cell_size_.z());
-  }
-
   int region_;
   int radius_;
   VerticalPolicy policy_;

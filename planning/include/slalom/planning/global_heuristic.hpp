@@ -16,13 +16,18 @@ namespace slalom::planning {
 // - precomputed: the paper's h*: the free-lattice Dijkstra table moved to the node; outside the region
 //   the region node nearest the goal plus the Euclidean rest. Not admissible outside the region.
 // - precomputed_admissible: the table inside the region, the shell lower bound outside. Admissible.
-enum class GlobalHeuristicKind { euclidean, precomputed, precomputed_admissible };
+// - obstacle_aware: the larger of the admissible table estimate (near the region; the lattice-metric
+//   bound farther out) and the
+//   cost of the cheapest 26-connected chain of free moves to the gate (CellCostToGo), which sees the
+//   known obstacles. Admissible; the fast choice for large cluttered worlds.
+enum class GlobalHeuristicKind { euclidean, precomputed, precomputed_admissible, obstacle_aware };
 
 constexpr std::string_view to_string(GlobalHeuristicKind k) {
   switch (k) {
     case GlobalHeuristicKind::euclidean: return "euclidean";
     case GlobalHeuristicKind::precomputed: return "precomputed";
     case GlobalHeuristicKind::precomputed_admissible: return "precomputed-admissible";
+    case GlobalHeuristicKind::obstacle_aware: return "obstacle-aware";
   }
   return "?";
 }
@@ -31,11 +36,12 @@ constexpr std::optional<GlobalHeuristicKind> parse_global_heuristic(std::string_
   if (s == "euclidean") return GlobalHeuristicKind::euclidean;
   if (s == "precomputed") return GlobalHeuristicKind::precomputed;
   if (s == "precomputed-admissible") return GlobalHeuristicKind::precomputed_admissible;
+  if (s == "obstacle-aware") return GlobalHeuristicKind::obstacle_aware;
   return std::nullopt;
 }
 
 // An estimate of the cost of one leg: from a node (cell, parent connection) to arriving at a cell with
-// a given direction.
+// a given direction, in the free lattice (the obstacle-aware term lives with the query: GlobalProblem).
 class GlobalHeuristic {
  public:
   // `table` is required by the precomputed kinds and ignored by euclidean.
@@ -51,6 +57,11 @@ class GlobalHeuristic {
       case GlobalHeuristicKind::euclidean: break;
       case GlobalHeuristicKind::precomputed: return table_->paper_estimate(parent, offset, arrival);
       case GlobalHeuristicKind::precomputed_admissible: return table_->admissible_estimate(parent, offset, arrival);
+      case GlobalHeuristicKind::obstacle_aware:
+        // The shell bound's turning terms matter only near the region; farther out the lattice-metric
+        // bound is as good and costs nothing.
+        if (offset.cwiseAbs().maxCoeff() <= 4 * table_->radius()) return table_->admissible_estimate(parent, offset, arrival);
+        return table_->lattice_metres(offset);
     }
     return offset.cast<double>().cwiseProduct(cell_size_).norm();
   }

@@ -1,11 +1,13 @@
 #pragma once
 
+#include "slalom/planning/cell_cost_to_go.hpp"
 #include "slalom/planning/global_heuristic.hpp"
 #include "slalom/planning/lattice_node.hpp"
 #include "slalom/planning/lattice_occupancy.hpp"
 #include "slalom/planning/lattice_successors.hpp"
 #include "slalom/planning/search/best_first_search.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -21,7 +23,8 @@ struct GlobalQuery {
 // The whole ordered gate sequence as one graph for BestFirstSearch: state = (node, next gate). The gate
 // index advances only on the move that passes the next gate, so the search finds the path best for the
 // course, not for each leg. The heuristic is the estimate to the next gate plus lower bounds of the
-// remaining gate-to-gate legs, so it stays admissible when the leg estimate is.
+// remaining gate-to-gate legs, so it stays admissible when the leg estimate is. Under the obstacle-aware
+// heuristic it owns one CellCostToGo per gate, so it is stateful like the occupancy: one per search.
 //
 // Borrows the occupancy, successor table and heuristic; they must outlive it.
 class GlobalProblem {
@@ -36,8 +39,7 @@ class GlobalProblem {
   bool is_goal(const State& s) const { return s.next_gate == gate_count(); }
   double heuristic(const State& s) const {
     if (is_goal(s)) return 0.0;
-    const LatticeNode& gate = query_.gates[s.next_gate];
-    return heuristic_->leg(s.cell(), s.dir(), gate.cell, gate.direction) + tail_[s.next_gate];
+    return leg_estimate(s.next_gate, s.cell(), s.dir()) + tail_[s.next_gate];
   }
   std::uint64_t key(const State& s) const {
     // All goal states are one state: the exit cell of the last gate.
@@ -78,11 +80,20 @@ class GlobalProblem {
   bool gates_passable() const { return gates_passable_; }
 
  private:
+  // From (cell, parent) to arriving at gate `gate` with its direction.
+  double leg_estimate(std::size_t gate, const Eigen::Vector3i& cell, Direction26 parent) const {
+    const LatticeNode& g = query_.gates[gate];
+    const double free_lattice = heuristic_->leg(cell, parent, g.cell, g.direction);
+    if (cell_costs_.empty()) return free_lattice;
+    return std::max(free_lattice, cell_costs_[gate].cost_from(cell));
+  }
+
   const LatticeOccupancy* occupancy_;
   const SuccessorTable* successors_;
   const GlobalHeuristic* heuristic_;
   GlobalQuery query_;
   State start_;
+  std::vector<CellCostToGo> cell_costs_;  // per gate, obstacle-aware only
   std::vector<double> tail_;  // per gate: its exit move plus the lower bounds of every later leg
   std::array<double, Direction26::kCount> move_length_{};
   bool gates_passable_ = true;

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace slalom::planning {
@@ -16,6 +18,17 @@ namespace slalom::planning {
 // must follow it average mu_max), looping 2/3 Rv,min (the same argument as Sx in the vertical plane:
 // repeated 45-degree pitch changes fly a loop of radius Rv,min).
 Eigen::Vector3d lattice_cell_size(const AircraftLimits& limits, VerticalPolicy policy);
+
+// A lower bound on the cost of any chain of moves (26-connected, Sx = Sy) over an offset of `cells`, at
+// least the Euclidean distance: each move costs the norm of its horizontal and vertical parts, so by
+// Minkowski a chain costs at least the norm of (the octile distance of the horizontal offset, the
+// vertical offset). It is a norm, so as an estimate it is consistent.
+inline double lattice_metres(const Eigen::Vector3i& cells, const Eigen::Vector3d& cell_size) {
+  const double a = std::abs(cells.x()), b = std::abs(cells.y());
+  const double horizontal = (std::max(a, b) + (std::sqrt(2.0) - 1.0) * std::min(a, b)) * cell_size.x();
+  const double vertical = cells.z() * cell_size.z();
+  return std::sqrt(horizontal * horizontal + vertical * vertical);
+}
 
 // A regular grid of cells over an axis-aligned world box, centred in it. Cells are (i, j, k) with i
 // fastest in the linear index.

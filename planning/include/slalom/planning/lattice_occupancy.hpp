@@ -43,10 +43,15 @@ class LatticeOccupancy {
   const SpaceQuery* space_;
   double margin_;
   double reach_;  // margin + the longest move: clearance beyond it frees every move from a cell
-  // Per cell, 2 bits per direction: known, free.
+  // Per cell one word, so that a move test touches one cache line per cell: 2 bits per direction (known,
+  // free) in bits 0-51, and the centre's clearance capped at reach_ + 1 in kClearanceSteps steps in bits
+  // 52-63 (kClearanceUnknown: not asked yet).
+  static constexpr std::uint64_t kAllKnownFree = (std::uint64_t{1} << (2 * Direction26::kCount)) - 1;
+  static constexpr int kClearanceShift = 2 * Direction26::kCount;
+  static constexpr std::uint64_t kClearanceUnknown = (std::uint64_t{1} << (64 - kClearanceShift)) - 1;
+  static constexpr std::uint64_t kClearanceSteps = kClearanceUnknown - 1;
+  double clearance_unit_;
   mutable std::vector<std::uint64_t> moves_;
-  // Per cell, the centre's clearance capped at reach_; negative = not asked yet.
-  mutable std::vector<float> clearance_;
   mutable std::uint64_t segment_queries_ = 0;
 };
 

@@ -215,9 +215,13 @@ class BestFirstSearch {
   }
 
   void add_node(const State& s, std::uint64_t key, std::uint32_t parent, double g) {
+    const double h = problem_->heuristic(s);
+    // An infinite estimate is a proof that the goal cannot be reached from s (an obstacle-aware bound
+    // found no way through): never queued, so an unreachable goal ends without exhausting the graph.
+    if (h == std::numeric_limits<double>::infinity()) return;
     const auto i = static_cast<std::uint32_t>(nodes_.size());
     assert(i != SearchEvent::kNoNode);
-    nodes_.push_back({s, parent, g, problem_->heuristic(s), NodeStatus::open, 0});
+    nodes_.push_back({s, parent, g, h, NodeStatus::open, 0});
     index_.insert(key, i);
     ++open_count_;
     ++stats_.generated;
