@@ -77,18 +77,17 @@ void CellCostToGo::settle_next() const {
   if (std::signbit(mine) || e.g > mine) return;  // settled already, or superseded
   mine = -mine;
   ++settled_;
-  const LatticeGeometry& geometry = occupancy_->geometry();
-  const Eigen::Vector3i cell = geometry.cell(e.cell);
-  for (std::size_t n = 0; n < Direction26::kCount; ++n) {
-    const Direction26 d = Direction26::from_index(static_cast<int>(n));
-    // A forward move from `from` in direction d ends here; moves are symmetric, so ask it from here.
-    if (!occupancy_->move_free(cell, d.opposite())) continue;
-    const auto i = static_cast<std::uint32_t>(e.cell - index_delta_[n]);
+  const Eigen::Vector3i cell = occupancy_->geometry().cell(e.cell);
+  // A forward move from a neighbour ends here; moves are symmetric, so the free moves from here are the
+  // free moves into here, at the same cost.
+  for (std::uint32_t free = occupancy_->free_moves(cell); free != 0; free &= free - 1) {
+    const auto n = static_cast<std::size_t>(std::countr_zero(free));
+    const auto i = static_cast<std::uint32_t>(e.cell + index_delta_[n]);
     float& theirs = g_[i];
     const float g = float_below(e.g + move_length_[n]);
     if (g < theirs) {  // false for settled cells (negative)
       theirs = g;
-      open_.push({g + estimate(cell - d.offset()), g, i});
+      open_.push({g + estimate(cell + Direction26::from_index(static_cast<int>(n)).offset()), g, i});
     }
   }
 }

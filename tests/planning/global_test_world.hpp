@@ -26,9 +26,10 @@ class BoxWorld : public SpaceQuery {
 
   double clearance(const Eigen::Vector3d& p, double max_distance) const override {
     if ((p.array() <= min_.array()).any() || (p.array() >= max_.array()).any()) return 0.0;
-    double c = std::min((p - min_).minCoeff(), (max_ - p).minCoeff());
-    for (const Box& b : boxes_) c = std::min(c, (p - p.cwiseMax(b.min).cwiseMin(b.max)).norm());
-    return std::min(c, max_distance);
+    const double wall = std::min((p - min_).minCoeff(), (max_ - p).minCoeff());
+    double c2 = std::pow(std::min(wall, max_distance), 2);  // squared: one square root, not one a box
+    for (const Box& b : boxes_) c2 = std::min(c2, (p - p.cwiseMax(b.min).cwiseMin(b.max)).squaredNorm());
+    return std::sqrt(c2);
   }
 
   // Exact: the world box is convex, so checking the ends against it suffices; against each box, the

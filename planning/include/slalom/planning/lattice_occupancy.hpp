@@ -30,6 +30,16 @@ class LatticeOccupancy {
     return settle(cell, d);
   }
 
+  // The moves from `cell` that move_free() allows, as a mask over Direction26::index().
+  std::uint32_t free_moves(const Eigen::Vector3i& cell) const {
+    const bool interior = (cell.array() > 0).all() && (cell.array() < geometry_.counts.array() - 1).all();
+    if (interior && (moves_[geometry_.index(cell)] & kAllKnownFree) == kAllKnownFree) return kAllDirections;
+    std::uint32_t mask = 0;
+    for (const Direction26 d : Direction26::all())
+      if (move_free(cell, d)) mask |= std::uint32_t{1} << d.index();
+    return mask;
+  }
+
   const LatticeGeometry& geometry() const { return geometry_; }
   double margin() const { return margin_; }
   std::uint64_t segment_queries() const { return segment_queries_; }
@@ -46,6 +56,7 @@ class LatticeOccupancy {
   // Per cell one word, so that a move test touches one cache line per cell: 2 bits per direction (known,
   // free) in bits 0-51, and the centre's clearance capped at reach_ + 1 in kClearanceSteps steps in bits
   // 52-63 (kClearanceUnknown: not asked yet).
+  static constexpr std::uint32_t kAllDirections = (std::uint32_t{1} << Direction26::kCount) - 1;
   static constexpr std::uint64_t kAllKnownFree = (std::uint64_t{1} << (2 * Direction26::kCount)) - 1;
   static constexpr int kClearanceShift = 2 * Direction26::kCount;
   static constexpr std::uint64_t kClearanceUnknown = (std::uint64_t{1} << (64 - kClearanceShift)) - 1;
