@@ -12,7 +12,7 @@ CellCostToGo::CellCostToGo(const LatticeOccupancy& occupancy, const Eigen::Vecto
                            const Eigen::Vector3i& focus)
     : occupancy_(&occupancy),
       focus_(focus),
-      g_(occupancy.geometry().cell_count(), std::numeric_limits<float>::infinity()),
+      g_(occupancy.geometry().cell_count()),
       open_(occupancy.geometry().cell_size.minCoeff() / 64.0) {
   const LatticeGeometry& geometry = occupancy.geometry();
   assert(geometry.contains(target) && geometry.contains(focus));
@@ -22,9 +22,11 @@ CellCostToGo::CellCostToGo(const LatticeOccupancy& occupancy, const Eigen::Vecto
     index_delta_[n] = (std::int64_t{d.dz()} * geometry.counts.y() + d.dy()) * geometry.counts.x() + d.dx();
     move_length_[n] = geometry.move_length(d);
   }
+  // Settled at once (-0: the sign bit marks it), since +0 means "not reached".
   const std::uint32_t t = geometry.index(target);
-  g_[t] = 0.0f;
-  open_.push({estimate(target), 0.0, t});
+  g_[t] = -0.0f;
+  ++settled_;
+  expand(t, target, 0.0f);
 }
 
 void CellCostToGo::BucketQueue::push(const Entry& e) {
@@ -74,20 +76,26 @@ float float_below(double x) {
 void CellCostToGo::settle_next() const {
   const Entry e = open_.pop();
   float& mine = g_[e.cell];
-  if (std::signbit(mine) || e.g > mine) return;  // settled already, or superseded
-  mine = -mine;
+  // With a consistent estimate a cell's cheapest entry pops first, so a settled cell is the only stale case.
+  if (std::signbit(mine)) return;
+  const float g = mine;
+  mine = -g;
   ++settled_;
-  const Eigen::Vector3i cell = occupancy_->geometry().cell(e.cell);
+  expand(e.cell, occupancy_->geometry().cell(e.cell), g);
+}
+
+void CellCostToGo::expand(std::uint32_t index, const Eigen::Vector3i& cell, float g) const {
   // A forward move from a neighbour ends here; moves are symmetric, so the free moves from here are the
   // free moves into here, at the same cost.
   for (std::uint32_t free = occupancy_->free_moves(cell); free != 0; free &= free - 1) {
     const auto n = static_cast<std::size_t>(std::countr_zero(free));
-    const auto i = static_cast<std::uint32_t>(e.cell + index_delta_[n]);
+    const auto i = static_cast<std::uint32_t>(index + index_delta_[n]);
     float& theirs = g_[i];
-    const float g = float_below(e.g + move_length_[n]);
-    if (g < theirs) {  // false for settled cells (negative)
-      theirs = g;
-      open_.push({g + estimate(cell + Direction26::from_index(static_cast<int>(n)).offset()), g, i});
+    if (std::signbit(theirs)) continue;  // settled
+    const float through = float_below(g + move_length_[n]);
+    if (theirs == 0.0f || through < theirs) {  // +0: not reached yet
+      theirs = through;
+      open_.push({through + estimate(cell + Direction26::from_index(static_cast<int>(n)).offset()), i});
     }
   }
 }

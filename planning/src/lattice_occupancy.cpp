@@ -12,20 +12,20 @@ LatticeOccupancy::LatticeOccupancy(const LatticeGeometry& geometry, const SpaceQ
       margin_(margin),
       reach_(margin + geometry.move_length(Direction26(1, 1, 1))),
       clearance_unit_((reach_ + 1.0) / kClearanceSteps),
-      moves_(geometry.cell_count(), kClearanceUnknown << kClearanceShift) {
+      moves_(geometry.cell_count()) {
   assert(margin >= 0);
 }
 
 double LatticeOccupancy::clearance_at(const Eigen::Vector3i& cell) const {
   std::uint64_t& word = moves_[geometry_.index(cell)];
-  std::uint64_t q = word >> kClearanceShift;
-  if (q == kClearanceUnknown) {
+  std::uint64_t stored = word >> kClearanceShift;
+  if (stored == 0) {
     // Rounded down: a smaller clearance only makes the move tests more careful.
     const double c = space_->clearance(geometry_.centre(cell), reach_ + 1.0);
-    q = static_cast<std::uint64_t>(std::clamp(std::floor(c / clearance_unit_), 0.0, double{kClearanceSteps}));
-    word = (word & kAllKnownFree) | (q << kClearanceShift);
+    stored = 1 + static_cast<std::uint64_t>(std::clamp(std::floor(c / clearance_unit_), 0.0, double{kClearanceSteps}));
+    word = (word & kAllKnownFree) | (stored << kClearanceShift);
   }
-  return static_cast<double>(q) * clearance_unit_;
+  return static_cast<double>(stored - 1) * clearance_unit_;
 }
 
 bool LatticeOccupancy::cell_free(const Eigen::Vector3i& cell) const {

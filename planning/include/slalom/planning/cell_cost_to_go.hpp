@@ -1,6 +1,7 @@
 #pragma once
 
 #include "slalom/planning/lattice_occupancy.hpp"
+#include "slalom/planning/zeroed_array.hpp"
 
 #include <Eigen/Core>
 
@@ -32,12 +33,11 @@ class CellCostToGo {
  private:
   struct Entry {
     double f;
-    float g;
     std::uint32_t cell;
   };
-  // Lowest f first; ties to the deeper entry, which is nearer the focus.
+  // Lowest f first; ties to the lower index, for determinism.
   struct Later {
-    bool operator()(const Entry& a, const Entry& b) const { return a.f != b.f ? a.f > b.f : a.g < b.g; }
+    bool operator()(const Entry& a, const Entry& b) const { return a.f != b.f ? a.f > b.f : a.cell > b.cell; }
   };
   // An exact priority queue that stays cache-friendly at millions of entries: entries go to buckets of f
   // by value; only the current bucket is a heap. A consistent estimate never pushes below the current
@@ -60,12 +60,14 @@ class CellCostToGo {
   // A consistent estimate of the cost from the focus to a cell: lattice_metres().
   double estimate(const Eigen::Vector3i& cell) const;
   void settle_next() const;
+  void expand(std::uint32_t index, const Eigen::Vector3i& cell, float g) const;
 
   const LatticeOccupancy* occupancy_;
   Eigen::Vector3i focus_;
-  // Per cell, the best known cost to the target: +inf not reached; negated (sign bit set, -0 for the
-  // target) once settled and exact. One array, so a relaxation touches one cache line per neighbour.
-  mutable std::vector<float> g_;
+  // Per cell, the best known cost to the target: +0 not reached; negated (sign bit set, -0 for the
+  // target) once settled and exact. One zero-initialised array, so a relaxation touches one cache line
+  // per neighbour and untouched parts of the lattice cost nothing.
+  mutable ZeroedArray<float> g_;
   std::array<std::int64_t, Direction26::kCount> index_delta_{};  // linear index step of each move
   std::array<double, Direction26::kCount> move_length_{};
   mutable BucketQueue open_;

@@ -3,9 +3,9 @@
 #include "slalom/planning/direction26.hpp"
 #include "slalom/planning/lattice_geometry.hpp"
 #include "slalom/planning/space_query.hpp"
+#include "slalom/planning/zeroed_array.hpp"
 
 #include <cstdint>
-#include <vector>
 
 namespace slalom::planning {
 
@@ -55,14 +55,13 @@ class LatticeOccupancy {
   double reach_;  // margin + the longest move: clearance beyond it frees every move from a cell
   // Per cell one word, so that a move test touches one cache line per cell: 2 bits per direction (known,
   // free) in bits 0-51, and the centre's clearance capped at reach_ + 1 in kClearanceSteps steps in bits
-  // 52-63 (kClearanceUnknown: not asked yet).
+  // 52-63 as steps + 1 (0: not asked yet, so that a fresh cache is all zero bits).
   static constexpr std::uint32_t kAllDirections = (std::uint32_t{1} << Direction26::kCount) - 1;
   static constexpr std::uint64_t kAllKnownFree = (std::uint64_t{1} << (2 * Direction26::kCount)) - 1;
   static constexpr int kClearanceShift = 2 * Direction26::kCount;
-  static constexpr std::uint64_t kClearanceUnknown = (std::uint64_t{1} << (64 - kClearanceShift)) - 1;
-  static constexpr std::uint64_t kClearanceSteps = kClearanceUnknown - 1;
+  static constexpr std::uint64_t kClearanceSteps = (std::uint64_t{1} << (64 - kClearanceShift)) - 2;
   double clearance_unit_;
-  mutable std::vector<std::uint64_t> moves_;
+  mutable ZeroedArray<std::uint64_t> moves_;
   mutable std::uint64_t segment_queries_ = 0;
 };
 
