@@ -9,22 +9,6 @@ namespace slalom::app {
 
 namespace {
 
-// The flown trajectory as the exporter's samples.
-std::vector<planning::AircraftState> flown_path(const scene::CourseFlight& flight) {
-  std::vector<planning::AircraftState> flown;
-  for (const auto& t : flight.result.trajectory) {
-    planning::AircraftState s;
-    s.position = t.position;
-    s.yaw = t.yaw;
-    s.pitch = t.pitch;
-    s.roll = t.roll;
-    s.time = t.t;
-    s.speed = flight.limits.speed;
-    flown.push_back(s);
-  }
-  return flown;
-}
-
 int run_export(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
   flags.insert({"--format", "--out"});
@@ -43,7 +27,7 @@ int run_export(std::span<const std::string_view> raw) {
   const auto flight = fly_or_report(*course, path, options);
   if (!flight) return kExitBadInput;
   try {
-    scene::export_mission(*course, flown_path(*flight), *format, out);
+    scene::export_mission(*course, scene::flown_states(*flight), *format, out);
   } catch (const scene::MissionExportError& e) {
     std::cerr << "slalom export: " << e.what() << "\n";
     return kExitBadInput;

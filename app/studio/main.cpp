@@ -1,4 +1,4 @@
-#include "slalom/ui/global_plan_job.hpp"
+#include "slalom/ui/flight_plan_job.hpp"
 #include "slalom/ui/main_window.hpp"
 
 #include <QApplication>
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   parser.process(app);
 
   slalom::ui::MainWindow window;
-  window.set_plan_job(slalom::ui::global_plan_job());
+  window.set_plan_job(slalom::ui::flight_plan_job());
   window.show();
   if (!window.offer_recovery() && !parser.positionalArguments().isEmpty()) {
     window.open_file(parser.positionalArguments().front());

@@ -60,14 +60,33 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
   SensedEnvironment world(Environment(course, course_dir, options.environment));
 
   planning::runtime::LatticeRoutePlanner global(course.world.min, course.world.max, model->limits(), options.global);
+  global.set_cancel(options.cancel);
   planning::runtime::LocalSearchPlanner local(table, model->limits());
   planning::runtime::FlightRuntime runtime(*model, global, local, options.runtime);
   runtime.reset(runtime_problem(course, world));
-  runtime.run();
+  while (runtime.step() == planning::runtime::FlightStatus::running) {
+    if (options.on_step) options.on_step(runtime);
+    if (options.cancel != nullptr && options.cancel->load()) break;
+  }
 
   flight.result = runtime.result();
   if (!global.results().empty()) flight.initial_global = global.results().front();
   return flight;
+}
+
+std::vector<planning::AircraftState> flown_states(const CourseFlight& flight) {
+  std::vector<planning::AircraftState> flown;
+  for (const auto& t : flight.result.trajectory) {
+    planning::AircraftState s;
+    s.position = t.position;
+    s.yaw = t.yaw;
+    s.pitch = t.pitch;
+    s.roll = t.roll;
+    s.time = t.t;
+    s.speed = flight.limits.speed;
+    flown.push_back(s);
+  }
+  return flown;
 }
 
 std::string trajectory_csv(const planning::runtime::RuntimeResult& result) {

@@ -13,7 +13,6 @@
 #include "slalom/scene/course_io.hpp"
 #include "slalom/ui/autosave.hpp"
 #include "slalom/ui/gate_list.hpp"
-#include "slalom/ui/global_plan_job.hpp"
 #include "slalom/ui/property_panel.hpp"
 #include "slalom/ui/tools.hpp"
 
@@ -348,7 +347,7 @@ TEST_F(EditorWindowTest, PlanRunsInAWorkerWithProgressCancelAndFailureMessages) 
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       ++n;
     }
-    return PlanOutcome{false, "", {}};
+    return PlanOutcome{};
   });
   EXPECT_TRUE(plan->isEnabled());
   QString stage;
@@ -372,7 +371,9 @@ TEST_F(EditorWindowTest, PlanRunsInAWorkerWithProgressCancelAndFailureMessages) 
   w.set_plan_job([](const scene::Course& course, const std::string&, const planning::StopCondition&,
                     const PlanProgress& progress) {
     progress(1.0, "done");
-    PlanOutcome out{true, "planned " + std::to_string(course.gates.size()) + " gates", {}};
+    PlanOutcome out;
+    out.ok = true;
+    out.message = "planned " + std::to_string(course.gates.size()) + " gates";
     out.overlays.polylines.push_back({{{0, 0, 0}, {1, 1, 1}}, {1, 0, 0, 1}});
     return out;
   });
@@ -381,27 +382,6 @@ TEST_F(EditorWindowTest, PlanRunsInAWorkerWithProgressCancelAndFailureMessages) 
   EXPECT_TRUE(w.plan_worker().outcome().ok);
   EXPECT_EQ(w.plan_worker().outcome().overlays.polylines.size(), 1u);
   EXPECT_EQ(answers_->errors.size(), 2);
-}
-
-TEST_F(EditorWindowTest, PlanWithTheGlobalPlannerDrawsALatticePathThroughTheGates) {
-  MainWindow& w = *window_;
-  ASSERT_TRUE(w.open_file(kTwoGates));
-  w.set_plan_job(global_plan_job());
-  w.plan();
-  ASSERT_TRUE(test::wait_until([&] { return !w.plan_worker().running(); }, 120'000));
-  const PlanOutcome& outcome = w.plan_worker().outcome();
-  EXPECT_TRUE(outcome.ok) << outcome.message;
-  EXPECT_TRUE(answers_->errors.isEmpty()) << answers_->errors.join("\n").toStdString();
-  ASSERT_EQ(outcome.overlays.polylines.size(), 1u);
-  const auto& points = outcome.overlays.polylines[0].points;
-  ASSERT_GE(points.size(), 2u);
-  // The path passes near every gate (within a lattice cell, 2/3 of the turn radius, of its centre).
-  const double cell = 2.0 / 3.0 * w.document().course().aircraft.min_turn_radius;
-  for (const auto& gate : w.document().course().gates) {
-    double nearest = 1e18;
-    for (const auto& p : points) nearest = std::min(nearest, (p.cast<double>() - gate.position).norm());
-    EXPECT_LT(nearest, cell) << "gate " << gate.id;
-  }
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ std::optional<GlobalRoute> LatticeRoutePlanner::plan(const AircraftState& from, 
   request.start = {from.position, from.yaw, from.pitch};
   request.space = &known;
   for (const Gate& g : gates) request.gates.push_back({g.position, g.normal});
-  results_.push_back(planner_.plan(request, StopCondition::after_expansions(max_expansions_)));
+  StopCondition stop = StopCondition::after_expansions(max_expansions_);
+  stop.cancel = cancel_;
+  results_.push_back(planner_.plan(request, stop));
   const GlobalPlanResult& result = results_.back();
   if (result.status != SearchStatus::found) return std::nullopt;
   GlobalRoute route;

@@ -62,6 +62,9 @@ CourseSettingsDialog::CourseSettingsDialog(const scene::CourseSettings& s, QWidg
   model_->setObjectName("aircraft.model");
   model_->addItems({"point-mass", "f16"});
   model_->setCurrentText(QString::fromStdString(s.aircraft.model));
+  model_->setToolTip(tr("The dynamics Plan flies: point-mass (the limits below) or f16, the paper's 1/100 "
+                        "low-fidelity F-16, whose turn radii and climb are measured from the model; the limits "
+                        "below then serve the editor's flyability checks"));
   a->addRow(tr("Model"), model_);
   speed_ = number("aircraft.speed", s.aircraft.speed, 0.01, 1000);
   a->addRow(tr("Speed (m/s)"), speed_);

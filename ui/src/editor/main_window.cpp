@@ -30,15 +30,22 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include <exception>
 #include <filesystem>
+#include <utility>
 
 namespace slalom::ui {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
 constexpr const char* kCourseFilter = "Slalom courses (*.course.json *.json);;All files (*)";
-// The formats of `slalom export` (course-format.md).
-constexpr const char* kExportFormats[] = {"qgc-plan", "wpl", "kml", "csv", "gltf"};
+// The formats of `slalom export` (docs/file-formats.md), with their file dialog filters.
+constexpr std::pair<scene::ExportFormat, const char*> kExportFormats[] = {
+    {scene::ExportFormat::qgc_plan, "QGroundControl plan (*.plan)"},
+    {scene::ExportFormat::wpl, "QGC WPL 110 (*.waypoints *.txt)"},
+    {scene::ExportFormat::kml, "KML (*.kml)"},
+    {scene::ExportFormat::csv, "CSV (*.csv)"},
+    {scene::ExportFormat::gltf, "glTF binary (*.glb);;glTF (*.gltf)"}};
 
 scene::Course new_course_value() {
   scene::Course c;
@@ -194,12 +201,18 @@ void MainWindow::build_actions() {
     const QString path = options_.prompts.open_file_name(this, tr("Import OctoMap"), tr("OctoMap (*.bt);;All files (*)"));
     if (!path.isEmpty()) import_octomap(path);
   });
-  auto* export_menu = file->addMenu(tr("&Export Mission"));
-  export_menu->setToolTipsVisible(true);
-  for (const char* format : kExportFormats) {
-    auto* action = export_menu->addAction(QString::fromLatin1(format));
+  export_menu_ = file->addMenu(tr("&Export Mission"));
+  export_menu_->setToolTipsVisible(true);
+  for (const auto& [format, filter] : kExportFormats) {
+    const QString name = QString::fromLatin1(scene::export_format_name(format));
+    auto* action = export_menu_->addAction(name, this, [this, format, filter, name] {
+      const QString path = options_.prompts.save_file_name(this, tr("Export Mission (%1)").arg(name),
+                                                           QString::fromLatin1(filter) + ";;All files (*)");
+      if (!path.isEmpty()) export_mission(format, path);
+    });
+    action->setObjectName("export_" + name);
     action->setEnabled(false);
-    action->setToolTip(tr("Not wired yet: use `slalom export COURSE --format %1 --out FILE`").arg(format));
+    action->setToolTip(tr("Plan the course first: the mission follows the flown path"));
   }
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -227,6 +240,7 @@ void MainWindow::build_actions() {
   plan_action_->setObjectName("plan");
   cancel_plan_action_ = plan_menu->addAction(tr("&Cancel Planning"), QKeySequence(Qt::Key_Escape | Qt::SHIFT), this,
                                              [this] { plan_worker_->cancel(); });
+  cancel_plan_action_->setObjectName("cancel_plan");
   cancel_plan_action_->setEnabled(false);
   plan_menu->addSeparator();
   // The search debugger (docs/debugger.md): made on first use, searches the course as it is now.
@@ -548,11 +562,34 @@ void MainWindow::plan_finished(bool ok, const QString& message) {
   plan_progress_->hide();
   plan_stage_->clear();
   viewport_->set_overlays(plan_worker_->outcome().overlays);  // a failed plan may draw its best partial path
+  const bool flown = !plan_worker_->outcome().flown.empty();
+  for (QAction* action : export_menu_->actions()) {
+    action->setEnabled(flown);
+    action->setToolTip(flown ? tr("The last plan's flown path") : tr("Plan the course first: the mission follows the flown path"));
+  }
   if (ok) {
     statusBar()->showMessage(message, 10'000);
   } else {
     options_.prompts.show_error(this, tr("Planning failed"), message);
   }
+}
+
+bool MainWindow::export_mission(scene::ExportFormat format, const QString& path) {
+  const PlanOutcome& plan = plan_worker_->outcome();
+  if (plan.flown.empty()) {
+    options_.prompts.show_error(this, tr("Export failed"), tr("Nothing to export: plan the course first."));
+    return false;
+  }
+  try {
+    scene::export_mission(plan.course, plan.flown, format, path.toStdString());
+  } catch (const std::exception& e) {  // MissionExportError names the file; anything else is a bug worth showing
+    options_.prompts.show_error(this, tr("Export failed"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(plan.ok ? tr("Wrote %1").arg(path)
+                                   : tr("Wrote %1 (the flight did not pass every gate)").arg(path),
+                           10'000);
+  return true;
 }
 
 QStringList MainWindow::recent_files() const { return QSettings().value("recent_files").toStringList(); }

@@ -32,11 +32,14 @@ bool PlanWorker::start(PlanJob job, scene::Course course, std::string course_dir
     try {
       outcome = job(course, dir, stop, report);
     } catch (const std::exception& e) {
-      outcome = {false, std::string("planning failed: ") + e.what(), {}};
+      outcome.ok = false;
+      outcome.message = std::string("planning failed: ") + e.what();
     } catch (...) {
-      outcome = {false, "planning failed: unknown error", {}};
+      outcome.ok = false;
+      outcome.message = "planning failed: unknown error";
     }
     if (cancel_ && !outcome.ok && outcome.message.empty()) outcome.message = "planning cancelled";
+    outcome.course = course;
     QMetaObject::invokeMethod(this, [this, outcome = std::move(outcome)]() mutable { done(std::move(outcome)); },
                               Qt::QueuedConnection);
   }));

@@ -8,10 +8,13 @@
 #include "slalom/planning/global_planner.hpp"
 #include "slalom/planning/runtime/flight_runtime.hpp"
 
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace slalom::scene {
 
@@ -21,6 +24,10 @@ struct FlightOptions {
   std::optional<std::string> aircraft_model;  // overrides the course's aircraft.model when set
   EnvironmentSettings environment;
   planning::runtime::RuntimeSettings runtime;
+  // The GUI's Plan: set, the flag ends the flight between control steps and stops a global search in
+  // progress, leaving the result unfinished; on_step is called after every control step (progress).
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const planning::runtime::FlightRuntime&)> on_step;
 };
 
 // A course flown end to end: the runtime's record and the first global plan (global_path.csv).
@@ -38,6 +45,9 @@ planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning
 // Plans and flies `course` (validated) in simulation. Throws MeshImportError/OctomapLoadError naming a
 // broken mesh or map, std::invalid_argument for a bad option.
 CourseFlight fly_course(const Course& course, const std::filesystem::path& course_dir, const FlightOptions& options = {});
+
+// The flown trajectory as the mission exporter's samples (mission_export.hpp), at the course's speed.
+std::vector<planning::AircraftState> flown_states(const CourseFlight& flight);
 
 // The files of course-format.md.
 std::string trajectory_csv(const planning::runtime::RuntimeResult& result);

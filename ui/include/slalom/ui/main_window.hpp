@@ -6,6 +6,7 @@
 #include <QString>
 
 #include "slalom/scene/document.hpp"
+#include "slalom/scene/mission_export.hpp"
 #include "slalom/ui/plan_worker.hpp"
 
 #include <functional>
@@ -92,6 +93,10 @@ class MainWindow : public QMainWindow {
   void plan();
   PlanWorker& plan_worker() { return *plan_worker_; }
 
+  // File > Export Mission: the last plan's flown path (for the course as it was planned) in a
+  // `slalom export` format. Enabled once a plan has flown; an error is shown and false returned.
+  bool export_mission(scene::ExportFormat format, const QString& path);
+
  protected:
   void closeEvent(QCloseEvent* event) override;
 
@@ -135,6 +140,7 @@ class MainWindow : public QMainWindow {
   QAction* plan_action_ = nullptr;
   QAction* cancel_plan_action_ = nullptr;
   QMenu* recent_menu_ = nullptr;
+  QMenu* export_menu_ = nullptr;
   QProgressBar* plan_progress_ = nullptr;
   QLabel* plan_stage_ = nullptr;
 

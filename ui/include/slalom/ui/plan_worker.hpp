@@ -4,6 +4,7 @@
 #include <QObject>
 #include <QString>
 
+#include "slalom/planning/aircraft_state.hpp"
 #include "slalom/planning/stop_condition.hpp"
 #include "slalom/scene/course.hpp"
 #include "slalom/ui/viewport.hpp"
@@ -12,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 class QThread;
 
@@ -21,6 +23,8 @@ struct PlanOutcome {
   bool ok = false;
   std::string message;  // what was planned, or why it failed: shown to the user
   Overlays overlays;    // the global path, the flown trajectory ...: drawn over the course
+  std::vector<planning::AircraftState> flown;  // the flown path, when the job flew the course (Export Mission)
+  scene::Course course;  // the course as it was planned (set by PlanWorker)
 };
 
 // Called from the worker thread: fraction done in [0, 1] (negative when unknown) and the current stage.

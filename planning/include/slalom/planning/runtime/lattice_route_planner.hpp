@@ -3,6 +3,7 @@
 #include "slalom/planning/global_planner.hpp"
 #include "slalom/planning/runtime/planners.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -20,9 +21,13 @@ class LatticeRoutePlanner final : public GlobalRoutePlanner {
 
   const std::vector<GlobalPlanResult>& results() const { return results_; }
 
+  // A flag (owned by the caller, e.g. the GUI's Cancel) that stops a search in progress; the plan then fails.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+
  private:
   GlobalPlanRequest request_;
   std::uint64_t max_expansions_;
+  const std::atomic<bool>* cancel_ = nullptr;
   GlobalPlanner planner_;
   std::vector<GlobalPlanResult> results_;
 };
