@@ -99,7 +99,7 @@ layout(location = 1) in vec4 a_rgba;
 uniform mat4 u_view_proj;
 uniform vec4 u_tint;
 uniform float u_point_size;
-out vec4 v_rgba;
+flat out vec4 v_rgba;  // every line and point has one colour: no interpolation to set up or evaluate
 void main() {
   gl_Position = u_view_proj * vec4(a_position, 1.0);
   gl_PointSize = u_point_size;
@@ -108,14 +108,14 @@ void main() {
 )";
 
 const char* const kLineFragment = R"(#version 330 core
-in vec4 v_rgba;
+flat in vec4 v_rgba;
 out vec4 frag;
 void main() { frag = v_rgba; }
 )";
 
 // Round points. A separate program: a shader that can discard loses early depth testing.
 const char* const kPointFragment = R"(#version 330 core
-in vec4 v_rgba;
+flat in vec4 v_rgba;
 out vec4 frag;
 void main() {
   if (length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
