@@ -1,5 +1,6 @@
 // slalom-bench render: frames per second of the offscreen renderer at 1280x720 (the `slalom render`
-// path: EGL surfaceless, 4x multisampling), for the default course and with a 100,000-segment search tree.
+// path: EGL surfaceless), for the default course and with a 100,000-segment search tree, at 1 sample per
+// pixel (the renderer's own cost, the target) and at the screenshots' 4.
 #include "bench.hpp"
 
 #include "slalom/scene/course_io.hpp"
