@@ -47,6 +47,10 @@ constexpr std::pair<scene::ExportFormat, const char*> kExportFormats[] = {
     {scene::ExportFormat::csv, "CSV (*.csv)"},
     {scene::ExportFormat::gltf, "glTF binary (*.glb);;glTF (*.gltf)"}};
 
+QString export_tool_tip(bool flown) {
+  return flown ? QObject::tr("The last plan's flown path") : QObject::tr("Plan the course first: the mission follows the flown path");
+}
+
 scene::Course new_course_value() {
   scene::Course c;
   c.name = "untitled";
@@ -212,7 +216,7 @@ void MainWindow::build_actions() {
     });
     action->setObjectName("export_" + name);
     action->setEnabled(false);
-    action->setToolTip(tr("Plan the course first: the mission follows the flown path"));
+    action->setToolTip(export_tool_tip(false));
   }
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -565,7 +569,7 @@ void MainWindow::plan_finished(bool ok, const QString& message) {
   const bool flown = !plan_worker_->outcome().flown.empty();
   for (QAction* action : export_menu_->actions()) {
     action->setEnabled(flown);
-    action->setToolTip(flown ? tr("The last plan's flown path") : tr("Plan the course first: the mission follows the flown path"));
+    action->setToolTip(export_tool_tip(flown));
   }
   if (ok) {
     statusBar()->showMessage(message, 10'000);
