@@ -530,7 +530,11 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
   if (r.segments.count > 0) {
     glBindVertexArray(r.segments.vao);
     glLineWidth(1.0f);
+    // Search trees are dense 1 px lines: single-sample coverage costs llvmpipe about 40 % less than 4x
+    // multisampled coverage, and aliasing hardly shows in them.
+    glDisable(GL_MULTISAMPLE);
     glDrawArrays(GL_LINES, 0, r.segments.count);
+    glEnable(GL_MULTISAMPLE);
   }
   if (r.points.count > 0) {
     glUseProgram(r.point);
