@@ -43,7 +43,7 @@ bool PlanWorker::start(PlanJob job, scene::Course course, std::string course_dir
     QMetaObject::invokeMethod(this, [this, outcome = std::move(outcome)]() mutable { done(std::move(outcome)); },
                               Qt::QueuedConnection);
   }));
-  thread_->start();
+  thread_->start(QThread::LowPriority);  // the GUI thread first: the window stays responsive on a loaded machine
   return true;
 }
 
