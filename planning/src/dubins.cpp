@@ -1,8 +1,10 @@
 #include "slalom/planning/dubins.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -20,8 +22,11 @@ constexpr double kTinyDistance = 1e-9;
 // distance down to 4 - 1e-7, as OMPL): the path then misses the goal by that much, where the exact
 // answer would jump to a longer word.
 constexpr double kTangentSlack = 1e-7;
+// Words are solved when their lower bound is below the best length so far plus this (unit radius): the
+// bounds use signs that rounding may flip at quadrant borders.
+constexpr double kBoundSlack = 1e-9;
 
-double wrap(double a) {  // to [0, 2 pi); a multiply and a truncation, as floor and division cost more here
+[[gnu::always_inline]] inline double wrap(double a) {  // to [0, 2 pi); a multiply and a truncation, as floor and division cost more here
   if (std::abs(a) < 1e9) {
     a -= kTwoPi * static_cast<double>(static_cast<long long>(a * (1.0 / kTwoPi)));
   } else {
@@ -31,55 +36,64 @@ double wrap(double a) {  // to [0, 2 pi); a multiply and a truncation, as floor 
   return a >= kTwoPi - kAngleEps || a < 0.0 ? 0.0 : a;
 }
 
-// sin and cos together, inlined: the start and goal headings cost more than the rest of a CSC length
-// with libm's calls. Cody-Waite reduction to [-pi/4, pi/4] and fdlibm's minimax kernels (< 1 ulp there);
-// std:: beyond |x| = 1e5 where the two-part reduction loses bits.
+// sin and cos of two angles (the start heading and the relative one), inlined and branch-free: with
+// libm's calls they cost more than the rest of a CSC length, and a branch on the quadrant of a random
+// heading mispredicts three times in four. Cody-Waite reduction to [-pi/4, pi/4] and fdlibm's minimax
+// kernels (< 1 ulp there), the sine and the cosine polynomial side by side in the two lanes of an SSE2
+// register (GCC/Clang vector extensions); std:: beyond |x| = 1e5 where the two-part reduction loses bits.
+using Double2 = double __attribute__((vector_size(16)));
+struct SinCos2 {
+  double s0, c0, s1, c1;
+};
 struct SinCos {
   double s, c;
 };
-SinCos sincos(double x) {
-  if (!(std::abs(x) < 1e5)) return {std::sin(x), std::cos(x)};
+[[gnu::always_inline]] inline SinCos sincos_reduced(double x) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPio2Hi = 1.57079632673412561417e+00;  // 33 bits: k * kPio2Hi is exact
   constexpr double kPio2Lo = 6.07710050650619224932e-11;
-  const double k = std::nearbyint(x * kTwoOverPi);
+  constexpr double kRound = 0x1.8p52;  // adding it rounds to an integer, which lands in the low bits
+  // Lane 0: the sine kernel's coefficients, lane 1: the cosine's.
+  constexpr Double2 p1{-1.66666666666666324348e-01, 4.16666666666666019037e-02},
+      p2{8.33333333332248946124e-03, -1.38888888888741095749e-03},
+      p3{-1.98412698298579493134e-04, 2.48015872894767294178e-05},
+      p4{2.75573137070700676789e-06, -2.75573143513906633035e-07},
+      p5{-2.50507602534068634195e-08, 2.08757232129817482790e-09},
+      p6{1.58969099521155010221e-10, -1.13596475577881948265e-11};
+  // sin(x), cos(x) from sin(r), cos(r) by the quadrant: (a, b, c, d) with sin = a sin_r + b cos_r and
+  // cos = c sin_r + d cos_r.
+  static constexpr double kQuadrant[4][4] = {{1, 0, 0, 1}, {0, 1, -1, 0}, {-1, 0, 0, -1}, {0, -1, 1, 0}};
+  const double shifted = x * kTwoOverPi + kRound;
+  const double k = shifted - kRound;
+  const auto quadrant = static_cast<std::size_t>(std::bit_cast<std::uint64_t>(shifted) & 3);
   const double r = (x - k * kPio2Hi) - k * kPio2Lo, z = r * r;
-  const double sin_r =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double cos_r =
-      1.0 - 0.5 * z +
-      z * z *
-          (4.16666666666666019037e-02 +
-           z * (-1.38888888888741095749e-03 +
-                z * (2.48015872894767294178e-05 +
-                     z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  switch (static_cast<long long>(k) & 3) {
-    case 0: return {sin_r, cos_r};
-    case 1: return {cos_r, -sin_r};
-    case 2: return {-sin_r, -cos_r};
-    default: return {-cos_r, sin_r};
-  }
+  const Double2 zz{z, z};
+  const Double2 p = p1 + zz * (p2 + zz * (p3 + zz * (p4 + zz * (p5 + zz * p6))));
+  const double sin_r = r + r * z * p[0], cos_r = (1.0 - 0.5 * z) + z * z * p[1];
+  const double* q = kQuadrant[quadrant];
+  return {q[0] * sin_r + q[1] * cos_r, q[2] * sin_r + q[3] * cos_r};
+}
+[[gnu::always_inline]] inline SinCos2 sincos2(double a, double b) {
+  if (!(std::abs(a) < 1e5 && std::abs(b) < 1e5)) return {std::sin(a), std::cos(a), std::sin(b), std::cos(b)};
+  const SinCos sa = sincos_reduced(a), sb = sincos_reduced(b);
+  return {sa.s, sa.c, sb.s, sb.c};
 }
 
-// atan2, inlined like sincos(): fdlibm's reduction of atan to four intervals and its minimax kernel
-// (within an ulp or two of libm). The LSR and RSL arcs need one each.
-double atan_nonnegative(double x) {
-  // atan(0.5), atan(1), atan(1.5), atan(inf), each split in a high and a low part.
-  static constexpr double hi[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
-                                   9.82793723247329054082e-01, 1.57079632679489655800e+00};
-  static constexpr double lo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
-                                   1.39033110312309984516e-17, 6.12323399573676603587e-17};
-  int id;
-  if (x < 0.4375) id = -1;
-  else if (x < 0.6875) { id = 0; x = (2.0 * x - 1.0) / (2.0 + x); }
-  else if (x < 1.1875) { id = 1; x = (x - 1.0) / (x + 1.0); }
-  else if (x < 2.4375) { id = 2; x = (x - 1.5) / (1.0 + 1.5 * x); }
-  else { id = 3; x = -1.0 / x; }
-  const double z = x * x, w = z * z;
+// The counter-clockwise angle in [0, 2 pi) of the vector (x, y) (any length but zero); angles within
+// kAngleEps of a full turn are 0. Inlined like sincos2(): an octant reduction with a single division to
+// |r| <= tan(pi/8), then fdlibm's minimax atan kernel (valid to 7/16, within an ulp or two of libm).
+// The arcs of the LSR and RSL words need one each.
+[[gnu::always_inline]] inline double angle_of(double x, double y) {
+  assert(x != 0.0 || y != 0.0);
+  constexpr double kTanEighth = 0.41421356237309503;               // tan(pi/8), rounded down
+  constexpr double kQuarterHi = 7.85398163397448278999e-01;         // pi/4 split in a high and a low part
+  constexpr double kQuarterLo = 3.06161699786838301793e-17;
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double lo = std::min(ax, ay), hi = std::max(ax, ay);
+  const bool past_eighth = lo > kTanEighth * hi;  // then atan(lo/hi) = pi/4 + atan((lo - hi)/(lo + hi))
+  const double r = (past_eighth ? lo - hi : lo) / (past_eighth ? lo + hi : hi);
+  const double base_hi = past_eighth ? kQuarterHi : 0.0, base_lo = past_eighth ? kQuarterLo : 0.0;
+  const double z = r * r, w = z * z;
   const double s1 =
       z * (3.33333333333329318027e-01 +
            w * (1.42857142725034663711e-01 +
@@ -89,35 +103,21 @@ double atan_nonnegative(double x) {
       w * (-1.99999999998764832476e-01 +
            w * (-1.11111104054623557880e-01 +
                 w * (-7.69187620504482999495e-02 + w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
-  if (id < 0) return x - x * (s1 + s2);
-  return hi[id] - ((x * (s1 + s2) - lo[id]) - x);
-}
-double atan2_inline(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  double a;
-  if (ay <= ax) {
-    if (ax == 0) return std::signbit(x) ? std::copysign(std::numbers::pi, y) : std::copysign(0.0, y);
-    a = atan_nonnegative(ay / ax);
-  } else {
-    a = std::numbers::pi / 2 - atan_nonnegative(ax / ay);
-  }
+  double a = base_hi - ((r * (s1 + s2) - base_lo) - r);  // atan(lo / hi) in [0, pi/4]
+  if (ay > ax) a = std::numbers::pi / 2 - a;
   if (x < 0) a = std::numbers::pi - a;
-  return std::copysign(a, y);
-}
-// The counter-clockwise angle in [0, 2 pi) that turns direction a onto direction b (any lengths).
-double ccw(double ax, double ay, double bx, double by) {
-  const double a = atan2_inline(ax * by - ay * bx, ax * bx + ay * by);
-  if (a >= 0.0) return a;
-  return a > -kAngleEps ? 0.0 : a + kTwoPi;
+  if (y < 0) a = a < kAngleEps ? 0.0 : kTwoPi - a;  // a full turn less a hair is none
+  return a;
 }
 
-// Everything in units of the turning radius, start at the origin. Circle centres: left of a pose
-// (x - sin, y + cos), right (x + sin, y - cos).
+// Everything in units of the turning radius, in the frame of the start: start at the origin heading
+// +x, so its left circle is centred at (0, 1) and its right one at (0, -1). The goal's circles: left
+// (x - sin, y + cos), right (x + sin, y - cos) of its relative heading.
 struct Problem {
-  double c0, s0, c1, s1;  // heading cosines and sines
-  double turn_left;       // wrap(yaw1 - yaw0): the net CCW heading change
-  double turn_right;      // wrap(yaw0 - yaw1)
-  double l0x, l0y, r0x, r0y, l1x, l1y, r1x, r1y;
+  double c1, s1;      // cosine and sine of the goal heading relative to the start's
+  double turn_left;   // wrap(yaw1 - yaw0): the net CCW heading change
+  double turn_right;  // wrap(yaw0 - yaw1)
+  double l1x, l1y, r1x, r1y;
 };
 
 // A word and the vector between the centres of its first and last circles, with its squared length.
@@ -132,12 +132,8 @@ Segments solve_csc_same(const Problem& pb, const Candidate& c, bool left) {
   const double s = std::sqrt(c.d2);
   if (s < kTinyDistance) return {left ? pb.turn_left : pb.turn_right, s, 0.0};
   // Outer tangent: the straight runs parallel to the centre line.
-  if (left) {
-    const double t = ccw(pb.c0, pb.s0, c.vx, c.vy);
-    return {t, s, wrap(pb.turn_left - t)};
-  }
-  const double t = ccw(c.vx, c.vy, pb.c0, pb.s0);
-  return {t, s, wrap(pb.turn_right - t)};
+  const double t = angle_of(c.vx, left ? c.vy : -c.vy);
+  return {t, s, wrap((left ? pb.turn_left : pb.turn_right) - t)};
 }
 
 Segments solve_csc_mixed(const Problem& pb, const Candidate& c, bool left_first) {
@@ -145,14 +141,10 @@ Segments solve_csc_mixed(const Problem& pb, const Candidate& c, bool left_first)
   // Inner tangent: the centre vector is s*w +- 2*n with w the straight's direction and n its right
   // normal, so w = (s v +- 2 R90(v)) / |v|^2 with R90(x, y) = (-y, x).
   const double k = left_first ? 2.0 : -2.0;
-  const double wx = (s * c.vx - k * c.vy) / c.d2;
-  const double wy = (s * c.vy + k * c.vx) / c.d2;
-  if (left_first) {
-    const double t = ccw(pb.c0, pb.s0, wx, wy);
-    return {t, s, wrap(t - pb.turn_left)};
-  }
-  const double t = ccw(wx, wy, pb.c0, pb.s0);
-  return {t, s, wrap(pb.turn_left + t)};
+  const double wx = s * c.vx - k * c.vy;  // times |v|^2, which the angles ignore
+  const double wy = s * c.vy + k * c.vx;
+  const double t = angle_of(wx, left_first ? wy : -wy);
+  return {t, s, wrap(left_first ? t - pb.turn_left : pb.turn_left + t)};
 }
 
 Segments solve_ccc(const Problem& pb, const Candidate& c, bool left_first) {
@@ -162,15 +154,14 @@ Segments solve_ccc(const Problem& pb, const Candidate& c, bool left_first) {
   const double h = std::sqrt(std::max(4.0 - 0.25 * c.d2, 0.0));
   const double px = -c.vy / d, py = c.vx / d;  // left normal of the centre line
   const double side = left_first ? h : -h;
-  const double ox = left_first ? pb.l0x : pb.r0x, oy = left_first ? pb.l0y : pb.r0y;
-  const double mx = ox + 0.5 * c.vx + side * px, my = oy + 0.5 * c.vy + side * py;
+  // The middle circle's centre relative to the first circle's; the heading where they meet is R90 of it.
+  const double mx = 0.5 * c.vx + side * px, my = 0.5 * c.vy + side * py;
   const double middle = kTwoPi - 2.0 * std::asin(std::min(0.25 * d, 1.0));
   if (left_first) {
-    // Heading where the first (left) circle meets the middle one: R90 of (M - L0).
-    const double t = ccw(pb.c0, pb.s0, -(my - oy), mx - ox);
+    const double t = angle_of(-my, mx);
     return {t, middle, wrap(pb.turn_left - t + middle)};
   }
-  const double t = ccw(-(oy - my), ox - mx, pb.c0, pb.s0);
+  const double t = angle_of(my, mx);
   return {t, middle, wrap(middle - t - pb.turn_left)};
 }
 
@@ -187,7 +178,7 @@ Segments solve(const Problem& pb, const Candidate& c) {
 }
 
 // Whether the CCW angle of vector a is at most that of b, both in [0, 2 pi), without trigonometry.
-bool angle_le(double ax, double ay, double bx, double by) {
+[[gnu::always_inline]] inline bool angle_le(double ax, double ay, double bx, double by) {
   const bool a_low = ay > 0 || (ay == 0 && ax >= 0);  // angle in [0, pi)
   const bool b_low = by > 0 || (by == 0 && bx >= 0);
   if (a_low != b_low) return a_low;
@@ -195,10 +186,11 @@ bool angle_le(double ax, double ay, double bx, double by) {
 }
 
 // The length of an LSL (or, mirrored, RSR) path without trigonometry: the arcs add up to the net turn,
-// plus a full loop unless the straight's direction v lies on the turn from h0 to h1. (a0, b0): v in
-// the frame of the start heading; (a1, b1): v in the frame of the goal heading; (tx, ty): the net turn.
-// The tolerances are those of ccw() and wrap(), so that the result equals the sum of the segments.
-double csc_same_length(double s, double turn, double a0, double b0, double a1, double b1, double tx, double ty) {
+// plus a full loop unless the straight's direction v lies on the turn from the start heading to the
+// goal's. (a0, b0): v in the frame of the start heading; (a1, b1): v in the frame of the goal heading;
+// (tx, ty): the net turn. The tolerances are those of angle_of() and wrap(), so that the result equals
+// the sum of the segments.
+[[gnu::always_inline]] inline double csc_same_length(double s, double turn, double a0, double b0, double a1, double b1, double tx, double ty) {
   if (s < kTinyDistance) return s + turn;
   const double tol = kAngleEps * s;
   const bool on_turn = (a0 > 0 && std::abs(b0) < tol) || (a1 > 0 && std::abs(b1) < tol) ||
@@ -212,63 +204,118 @@ struct Best {
   double length = 0.0;
 };
 
-// Shortest word in units of the radius. With kSegments false only the length is exact (segments left
-// empty), which spares the trigonometry of LSL and RSR.
-template <bool kSegments>
-Best shortest_unit(const Pose2D& start, const Pose2D& goal, double radius) {
+[[gnu::always_inline]] inline Problem make_problem(const Pose2D& start, const Pose2D& goal, double radius) {
   assert(radius > 0.0);
+  const double relative_yaw = goal.yaw - start.yaw;
+  const SinCos2 h = sincos2(start.yaw, relative_yaw);
+  const double inv = 1.0 / radius, dx = (goal.x - start.x) * inv, dy = (goal.y - start.y) * inv;
+  const double x = h.c0 * dx + h.s0 * dy, y = h.c0 * dy - h.s0 * dx;
   Problem pb{};
-  const double dx = (goal.x - start.x) / radius, dy = (goal.y - start.y) / radius;
-  const SinCos h0 = sincos(start.yaw), h1 = sincos(goal.yaw);
-  pb.c0 = h0.c, pb.s0 = h0.s, pb.c1 = h1.c, pb.s1 = h1.s;
-  pb.turn_left = wrap(goal.yaw - start.yaw);
+  pb.c1 = h.c1, pb.s1 = h.s1;
+  pb.turn_left = wrap(relative_yaw);
   pb.turn_right = pb.turn_left == 0.0 ? 0.0 : kTwoPi - pb.turn_left;
-  pb.l0x = -pb.s0, pb.l0y = pb.c0, pb.r0x = pb.s0, pb.r0y = -pb.c0;
-  pb.l1x = dx - pb.s1, pb.l1y = dy + pb.c1, pb.r1x = dx + pb.s1, pb.r1y = dy - pb.c1;
+  pb.l1x = x - pb.s1, pb.l1y = y + pb.c1, pb.r1x = x + pb.s1, pb.r1y = y - pb.c1;
+  return pb;
+}
 
-  const auto make = [](DubinsWord w, double ax, double ay, double bx, double by) {
-    const double vx = bx - ax, vy = by - ay;
-    return Candidate{w, vx, vy, vx * vx + vy * vy};
-  };
+[[gnu::always_inline]] inline Candidate make_candidate(DubinsWord w, double vx, double vy) { return {w, vx, vy, vx * vx + vy * vy}; }
+// Centre vectors: from the start's left circle (0, 1) or right one (0, -1) to the goal's.
+[[gnu::always_inline]] inline Candidate lsl(const Problem& pb) { return make_candidate(DubinsWord::LSL, pb.l1x, pb.l1y - 1.0); }
+[[gnu::always_inline]] inline Candidate rsr(const Problem& pb) { return make_candidate(DubinsWord::RSR, pb.r1x, pb.r1y + 1.0); }
+[[gnu::always_inline]] inline Candidate lsr(const Problem& pb) { return make_candidate(DubinsWord::LSR, pb.r1x, pb.r1y - 1.0); }
+[[gnu::always_inline]] inline Candidate rsl(const Problem& pb) { return make_candidate(DubinsWord::RSL, pb.l1x, pb.l1y + 1.0); }
+[[gnu::always_inline]] inline Candidate rlr(const Candidate& rsr) { return {DubinsWord::RLR, rsr.vx, rsr.vy, rsr.d2}; }
+[[gnu::always_inline]] inline Candidate lrl(const Candidate& lsl) { return {DubinsWord::LRL, lsl.vx, lsl.vy, lsl.d2}; }
+
+// Whether a word other than LSL and RSR needs solving at all, against the best length so far: the
+// straight part plus the least net turning the word allows (t - q is fixed modulo 2 pi); a CCC middle
+// arc exceeds pi and shrinks with the distance of the outer circles.
+[[gnu::always_inline]] inline bool mixed_may_beat(const Problem& pb, const Candidate& c, double best) {
+  return c.d2 >= 4.0 - kTangentSlack &&
+         std::sqrt(std::max(c.d2 - 4.0, 0.0)) + std::min(pb.turn_left, pb.turn_right) < best;
+}
+// A CCC word's middle arc m = 2 pi - 2 asin(d / 4) (d: the distance of the outer circles) and its outer
+// arcs add up to `turn` + m modulo 2 pi (`turn`: the net turn in the direction of the outer arcs).
+// Without the asin: x <= asin(x) <= x + (pi/2 - 1) x^3 on [0, 1] bounds m, and where the bounds of
+// turn + m fall in one turn, the outer arcs are at least the lower one modulo 2 pi.
+[[gnu::always_inline]] inline bool ccc_may_beat(const Candidate& c, double turn, double best) {
+  if (!(best > std::numbers::pi && c.d2 < 16.0 && c.d2 > kTinyDistance * kTinyDistance)) return false;
+  const double x = 0.25 * std::sqrt(c.d2);
+  const double m_lo = kTwoPi - 2.0 * (x + (std::numbers::pi / 2 - 1.0) * x * x * x), m_hi = kTwoPi - 2.0 * x;
+  const double lo = turn + m_lo, hi = turn + m_hi + kBoundSlack;  // both in [0, 4 pi)
+  const bool one_turn = (lo >= kTwoPi) == (hi >= kTwoPi);
+  const double arcs = one_turn ? (lo >= kTwoPi ? lo - kTwoPi : lo) : 0.0;
+  return m_lo + arcs < best + kBoundSlack;
+}
+
+// The shortest word with its segments, in units of the radius.
+Best shortest_unit(const Pose2D& start, const Pose2D& goal, double radius) {
+  const Problem pb = make_problem(start, goal, radius);
   Best best;
+  best.length = std::numeric_limits<double>::infinity();
   const auto consider = [&](const Candidate& c) {
     const Segments seg = solve(pb, c);
     const double len = seg[0] + seg[1] + seg[2];
     if (len < best.length) best = {c.word, seg, len};
   };
-  // LSL and RSR always exist.
-  const Candidate lsl = make(DubinsWord::LSL, pb.l0x, pb.l0y, pb.l1x, pb.l1y);
-  const Candidate rsr = make(DubinsWord::RSR, pb.r0x, pb.r0y, pb.r1x, pb.r1y);
-  if constexpr (kSegments) {
-    best.length = std::numeric_limits<double>::infinity();
-    consider(lsl);
-    consider(rsr);
-  } else {
-    const double tx = pb.c0 * pb.c1 + pb.s0 * pb.s1, ty = pb.c0 * pb.s1 - pb.s0 * pb.c1;  // net turn
-    const double l = csc_same_length(std::sqrt(lsl.d2), pb.turn_left, pb.c0 * lsl.vx + pb.s0 * lsl.vy,
-                                     pb.c0 * lsl.vy - pb.s0 * lsl.vx, pb.c1 * lsl.vx + pb.s1 * lsl.vy,
-                                     pb.c1 * lsl.vy - pb.s1 * lsl.vx, tx, ty);
-    // RSR is LSL mirrored: negate every cross product.
-    const double r = csc_same_length(std::sqrt(rsr.d2), pb.turn_right, pb.c0 * rsr.vx + pb.s0 * rsr.vy,
-                                     -(pb.c0 * rsr.vy - pb.s0 * rsr.vx), pb.c1 * rsr.vx + pb.s1 * rsr.vy,
-                                     -(pb.c1 * rsr.vy - pb.s1 * rsr.vx), tx, -ty);
-    best = l <= r ? Best{DubinsWord::LSL, {}, l} : Best{DubinsWord::RSR, {}, r};
-  }
-  // The others only when a lower bound without trigonometry can beat the best so far: the straight
-  // part plus the least net turning the word allows (t - q is fixed modulo 2 pi); a CCC middle arc
-  // exceeds pi and shrinks with the distance of the outer circles.
-  const double least_turn = std::min(pb.turn_left, pb.turn_right);
-  for (const Candidate& c : {make(DubinsWord::LSR, pb.l0x, pb.l0y, pb.r1x, pb.r1y),
-                             make(DubinsWord::RSL, pb.r0x, pb.r0y, pb.l1x, pb.l1y)}) {
-    if (c.d2 >= 4.0 - kTangentSlack && std::sqrt(std::max(c.d2 - 4.0, 0.0)) + least_turn < best.length) consider(c);
-  }
-  if (best.length > std::numbers::pi) {
-    for (const Candidate& c : {make(DubinsWord::RLR, pb.r0x, pb.r0y, pb.r1x, pb.r1y),
-                               make(DubinsWord::LRL, pb.l0x, pb.l0y, pb.l1x, pb.l1y)}) {
-      // The middle arc is 2 pi - 2 asin(d / 4) >= 2 pi - pi d / 4 (asin(x) <= pi x / 2 on [0, 1]).
-      if (c.d2 < 16.0 && c.d2 > kTinyDistance * kTinyDistance &&
-          kTwoPi - std::numbers::pi * 0.25 * std::sqrt(c.d2) < best.length)
-        consider(c);
+  const Candidate l = lsl(pb), r = rsr(pb);
+  consider(l);
+  consider(r);
+  for (const Candidate& c : {lsr(pb), rsl(pb)})
+    if (mixed_may_beat(pb, c, best.length)) consider(c);
+  if (const Candidate c = rlr(r); ccc_may_beat(c, pb.turn_right, best.length)) consider(c);
+  if (const Candidate c = lrl(l); ccc_may_beat(c, pb.turn_left, best.length)) consider(c);
+  return best;
+}
+
+// The quadrant (0..3) of the CCW angle of (c, s) in [0, 2 pi); angles that angle_of() and wrap() snap to 0
+// (within `tol` below a full turn, tol scaled like (c, s)) count in the first.
+[[gnu::always_inline]] inline int quadrant(double c, double s, double tol) {
+  const bool lower = s < 0.0 && !(c > 0.0 && s > -tol);
+  return 2 * lower + (lower != (c < 0.0));
+}
+
+// The length of an LSR (left_first) or RSL word, or +inf where a bound from the quadrants of its two
+// arcs alone shows it cannot beat `best`: the arc that ends in the lower quadrant is at least that
+// quadrant's start, and the arcs' difference is the net turn (left or right, by which is larger).
+[[gnu::always_inline]] inline double mixed_length(const Problem& pb, const Candidate& c, bool left_first, double best) {
+  const double s = std::sqrt(std::max(c.d2 - 4.0, 0.0));
+  const double k = left_first ? 2.0 : -2.0, sign = left_first ? 1.0 : -1.0;
+  const double wx = s * c.vx - k * c.vy, wy = s * c.vy + k * c.vx;  // the straight's direction, times |v|^2
+  const double tol = 2.0 * kAngleEps * c.d2;
+  // (cos, sin) of the first arc t and of the last arc q, times |v|^2.
+  const double ct = wx, st = sign * wy;
+  const double cq = pb.c1 * wx + pb.s1 * wy, sq = sign * (pb.c1 * wy - pb.s1 * wx);
+  const int it = quadrant(ct, st, tol), iq = quadrant(cq, sq, tol);
+  // t - q is the net turn of the word modulo 2 pi: left for LSR, right for RSL.
+  const double t_minus_q = left_first ? pb.turn_left : pb.turn_right;
+  const double q_minus_t = left_first ? pb.turn_right : pb.turn_left;
+  constexpr double kPi = std::numbers::pi;
+  const double arcs = it > iq   ? iq * kPi + t_minus_q
+                      : it < iq ? it * kPi + q_minus_t
+                                : it * kPi + std::min(t_minus_q, q_minus_t);
+  if (s + std::max(arcs, (it + iq) * (kPi / 2)) >= best + kBoundSlack) return std::numeric_limits<double>::infinity();
+  const double t = angle_of(ct, st);
+  return s + t + wrap(left_first ? t - pb.turn_left : pb.turn_left + t);
+}
+
+// The length alone: LSL and RSR without trigonometry, the mixed words only where their quadrant bound
+// can beat those, CCC rarely.
+double shortest_unit_length(const Pose2D& start, const Pose2D& goal, double radius) {
+  const Problem pb = make_problem(start, goal, radius);
+  const Candidate l = lsl(pb), r = rsr(pb);
+  const double c1 = pb.c1, s1 = pb.s1;
+  double best = std::min(
+      csc_same_length(std::sqrt(l.d2), pb.turn_left, l.vx, l.vy, c1 * l.vx + s1 * l.vy, c1 * l.vy - s1 * l.vx, c1, s1),
+      // RSR is LSL mirrored: negate every cross product.
+      csc_same_length(std::sqrt(r.d2), pb.turn_right, r.vx, -r.vy, c1 * r.vx + s1 * r.vy, -(c1 * r.vy - s1 * r.vx), c1,
+                      -s1));
+  if (const Candidate c = lsr(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, true, best));
+  if (const Candidate c = rsl(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, false, best));
+  for (const Candidate& c : {rlr(r), lrl(l)}) {
+    if (ccc_may_beat(c, c.word == DubinsWord::LRL ? pb.turn_left : pb.turn_right, best)) {
+      const Segments seg = solve(pb, c);
+      best = std::min(best, seg[0] + seg[1] + seg[2]);
     }
   }
   return best;
@@ -311,12 +358,12 @@ std::vector<Pose2D> DubinsPath::sample(double step) const {
 }
 
 DubinsPath shortest_dubins_path(const Pose2D& start, const Pose2D& goal, double radius) {
-  const Best b = shortest_unit<true>(start, goal, radius);
+  const Best b = shortest_unit(start, goal, radius);
   return {start, radius, b.word, {b.segments[0] * radius, b.segments[1] * radius, b.segments[2] * radius}};
 }
 
 double dubins_length(const Pose2D& start, const Pose2D& goal, double radius) {
-  return shortest_unit<false>(start, goal, radius).length * radius;
+  return shortest_unit_length(start, goal, radius) * radius;
 }
 
 }  // namespace slalom::planning

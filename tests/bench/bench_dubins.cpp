@@ -22,7 +22,7 @@ using planning::Pose2D;
 
 int run(std::span<const std::string_view>, bool json) {
   constexpr std::size_t kPairs = 200000;
-  constexpr int kRounds = 5;  // best of, to shed the noise of a shared machine
+  constexpr int kRounds = 9;  // best of, to shed the noise of a shared machine
   constexpr double kRadius = 20.0;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> pos(-200.0, 200.0), yaw(-std::numbers::pi, std::numbers::pi);
@@ -33,12 +33,12 @@ int run(std::span<const std::string_view>, bool json) {
   }
 
   std::vector<double> ours(kPairs), theirs(kPairs, 0.0);
-  double ours_ms = 1e300, ompl_ms = 1e300;
-  for (int round = 0; round < kRounds; ++round) {
-    ours_ms = std::min(ours_ms, time_ms([&] {
+  const auto time_ours = [&] {
+    return time_ms([&] {
       for (std::size_t i = 0; i < kPairs; ++i) ours[i] = planning::dubins_length(a[i], b[i], kRadius);
-    }));
-  }
+    });
+  };
+  double ours_ms = 1e300, ompl_ms = 1e300;
 #ifdef SLALOM_HAVE_OMPL
   ompl::base::DubinsStateSpace space(kRadius);
   std::vector<ompl::base::State*> sa(kPairs), sb(kPairs);
@@ -50,12 +50,16 @@ int run(std::span<const std::string_view>, bool json) {
     s1->setXY(a[i].x, a[i].y), s1->setYaw(a[i].yaw);
     s2->setXY(b[i].x, b[i].y), s2->setYaw(b[i].yaw);
   }
+  // Alternating passes, so that both see the same load on a shared machine.
   for (int round = 0; round < kRounds; ++round) {
+    ours_ms = std::min(ours_ms, time_ours());
     ompl_ms = std::min(ompl_ms, time_ms([&] {
       for (std::size_t i = 0; i < kPairs; ++i) theirs[i] = space.distance(sa[i], sb[i]);
     }));
   }
   for (std::size_t i = 0; i < kPairs; ++i) space.freeState(sa[i]), space.freeState(sb[i]);
+#else
+  for (int round = 0; round < kRounds; ++round) ours_ms = std::min(ours_ms, time_ours());
 #endif
   double max_rel = 0.0;
   for (std::size_t i = 0; i < kPairs; ++i)
@@ -65,8 +69,9 @@ int run(std::span<const std::string_view>, bool json) {
   const double ompl_ns = ompl_ms * 1e6 / kPairs;
   char line[256];
   if (json) {
-    std::snprintf(line, sizeof line, "{\"pairs\": %zu, \"ours_ns\": %.1f, \"ompl_ns\": %.1f, \"max_rel_diff\": %.3g}\n",
-                  kPairs, ours_ns, ompl_ns, max_rel);
+    std::snprintf(line, sizeof line,
+                  "{\"pairs\": %zu, \"ours_ns\": %.1f, \"ompl_ns\": %.1f, \"speedup\": %.2f, \"max_rel_diff\": %.3g}\n",
+                  kPairs, ours_ns, ompl_ns, ompl_ns / ours_ns, max_rel);
   } else {
     std::snprintf(line, sizeof line, "pairs %zu  ours %.1f ns  ompl %.1f ns  speed-up %.1fx  max rel diff %.3g\n", kPairs,
                   ours_ns, ompl_ns, ompl_ns / ours_ns, max_rel);
