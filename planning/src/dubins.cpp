@@ -301,7 +301,7 @@ Best shortest_unit(const Pose2D& start, const Pose2D& goal, double radius) {
 
 // The length alone: LSL and RSR without trigonometry, the mixed words only where their quadrant bound
 // can beat those, CCC rarely.
-double shortest_unit_length(const Pose2D& start, const Pose2D& goal, double radius) {
+[[gnu::always_inline]] inline double shortest_unit_length(const Pose2D& start, const Pose2D& goal, double radius) {
   const Problem pb = make_problem(start, goal, radius);
   const Candidate l = lsl(pb), r = rsr(pb);
   const double c1 = pb.c1, s1 = pb.s1;
@@ -312,12 +312,13 @@ double shortest_unit_length(const Pose2D& start, const Pose2D& goal, double radi
                       -s1));
   if (const Candidate c = lsr(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, true, best));
   if (const Candidate c = rsl(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, false, best));
-  for (const Candidate& c : {rlr(r), lrl(l)}) {
-    if (ccc_may_beat(c, c.word == DubinsWord::LRL ? pb.turn_left : pb.turn_right, best)) {
-      const Segments seg = solve(pb, c);
-      best = std::min(best, seg[0] + seg[1] + seg[2]);
-    }
-  }
+  const auto ccc = [&](const Candidate& c, double turn) {
+    if (!ccc_may_beat(c, turn, best)) return;
+    const Segments seg = solve(pb, c);
+    best = std::min(best, seg[0] + seg[1] + seg[2]);
+  };
+  ccc(rlr(r), pb.turn_right);
+  ccc(lrl(l), pb.turn_left);
   return best;
 }
 
