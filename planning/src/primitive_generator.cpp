@@ -72,10 +72,13 @@ PrimitiveTable generate_primitives(const AircraftModel& model, const PrimitiveSe
       start.speed = limits.speed;
       start.pitch = pitch_bins.centre(q);
       start.roll = roll_bins.centre(r);
+      // The rows are centred on the start pitch but kept within +-mu_max: rows beyond the limit would all
+      // fly the limit and merge, leaving the entries near it a third fewer primitives.
+      const double row_centre =
+          std::clamp(start.pitch, -limits.max_climb + half_elevation, limits.max_climb - half_elevation);
       std::vector<MotionPrimitive> entry;
       for (int j = 0; j < settings.vertical_targets; ++j) {
-        const double elevation =
-            std::clamp(start.pitch + spread(settings.vertical_targets, j, half_elevation), -limits.max_climb, limits.max_climb);
+        const double elevation = row_centre + spread(settings.vertical_targets, j, half_elevation);
         for (int i = 0; i < settings.lateral_targets; ++i) {
           const double bearing = spread(settings.lateral_targets, i, half_bearing);
           const Eigen::Vector3d target = kTargetDistance * length * Eigen::Vector3d(std::cos(elevation) * std::cos(bearing),

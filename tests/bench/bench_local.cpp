@@ -4,10 +4,13 @@
 #include "bench.hpp"
 
 #include "slalom/planning/dubins_airplane.hpp"
+#include "slalom/planning/f16/f16_aircraft_model.hpp"
 #include "slalom/planning/local_search.hpp"
 #include "slalom/planning/point_mass_model.hpp"
 #include "slalom/planning/primitive_generator.hpp"
 #include "slalom/scene/analytic_space.hpp"
+
+#include "../support/random_subgoal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,32 +35,12 @@ AircraftState level_start(double z) {
   return s;
 }
 
-// A goal 10-15 random primitives from `start`, each segment free (reachable by construction).
-std::optional<LocalGoal> random_goal(std::mt19937_64& rng, const PrimitiveTable& table, const SpaceQuery& space,
-                                     const AircraftState& start) {
-  const int steps = 10 + static_cast<int>(rng() % 6);
-  AircraftState s = start;
-  for (int i = 0; i < steps; ++i) {
-    const auto& entry = table.at(s.roll, s.pitch);
-    const MotionPrimitive& m = entry[rng() % entry.size()];
-    Eigen::Vector3d prev = s.position;
-    for (const auto& p : world_points(m, s)) {
-      if (!space.segment_free(prev, p, 0.0)) return std::nullopt;
-      prev = p;
-    }
-    s = apply(m, s);
-  }
-  LocalGoal goal;
-  goal.pose = {s.position, s.yaw, s.pitch};
-  return goal;
-}
-
 std::vector<LocalGoal> goals(const PrimitiveTable& table, const SpaceQuery& space, const AircraftState& start,
                              int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<LocalGoal> out;
   while (static_cast<int>(out.size()) < count)
-    if (auto g = random_goal(rng, table, space, start)) out.push_back(*g);
+    if (auto g = test::random_subgoal(rng, table, space, start)) out.push_back(*g);
   return out;
 }
 
@@ -133,6 +116,28 @@ Fig8Result fig8(const PrimitiveTable& table, const AircraftLimits& limits, Local
   return out;
 }
 
+// "primitives_per_node", "free" and "obstacles" (per heuristic) of one aircraft model's table.
+std::string model_fields(const PrimitiveTable& table, const AircraftLimits& limits, const SpaceQuery& free_space,
+                         const SpaceQuery& field, const AircraftState& start) {
+  std::ostringstream out;
+  out << "\"primitives_per_node\": " << table.mean_primitives_per_entry();
+  const auto free_goals = goals(table, free_space, start, kGoals, 11);
+  const auto field_goals = goals(table, field, start, kGoals, 12);
+  for (const auto& [name, space, gs] : {std::tuple{"free", &free_space, &free_goals},
+                                        std::tuple{"obstacles", &field, &field_goals}}) {
+    out << ", \"" << name << "\": {";
+    bool first = true;
+    for (const LocalHeuristic h : {LocalHeuristic::euclidean, LocalHeuristic::h1, LocalHeuristic::h2}) {
+      LocalSearchSettings settings;
+      settings.heuristic = h;
+      out << (first ? "" : ", ") << "\"" << to_string(h) << "\": " << to_json(measure(table, *space, limits, settings, start, *gs));
+      first = false;
+    }
+    out << "}";
+  }
+  return out.str();
+}
+
 int run(std::span<const std::string_view> args, bool json) {
   const AircraftLimits limits;
   if (!args.empty() && args[0] == "fig8") {
@@ -150,22 +155,14 @@ int run(std::span<const std::string_view> args, bool json) {
   const scene::AnalyticSpace free_space(scene::WorldBounds{{-500, -500, -450}, {500, 500, 550}});
   const scene::AnalyticSpace field = obstacle_field();
   const auto free_goals = goals(table, free_space, start, kGoals, 11);
-  const auto field_goals = goals(table, field, start, kGoals, 12);
 
   std::ostringstream out;
-  out << "{\"primitives_per_node\": " << table.mean_primitives_per_entry();
-  for (const auto& [name, space, gs] : {std::tuple{"free", &free_space, &free_goals},
-                                        std::tuple{"obstacles", &field, &field_goals}}) {
-    out << ", \"" << name << "\": {";
-    bool first = true;
-    for (const LocalHeuristic h : {LocalHeuristic::euclidean, LocalHeuristic::h1, LocalHeuristic::h2}) {
-      LocalSearchSettings settings;
-      settings.heuristic = h;
-      out << (first ? "" : ", ") << "\"" << to_string(h) << "\": " << to_json(measure(table, *space, limits, settings, start, *gs));
-      first = false;
-    }
-    out << "}";
-  }
+  out << "{" << model_fields(table, limits, free_space, field, start);
+  // The paper's aircraft side by side: its own table and limits (measured, docs/f16-model.md), goals
+  // drawn from its own primitives with the same seeds.
+  const f16::F16AircraftModel f16_model(f16::F16ModelConfig{}, limits.speed);
+  const PrimitiveTable f16_table = generate_primitives(f16_model);
+  out << ", \"f16\": {" << model_fields(f16_table, f16_model.limits(), free_space, field, start) << "}";
   // Orderings with h2 on the first 50 free-space goals: A* expands far more (the paper's remark).
   const std::vector<LocalGoal> few(free_goals.begin(), free_goals.begin() + 50);
   out << ", \"orderings_h2_free_50\": {";

@@ -3,6 +3,8 @@
 #include "slalom/planning/point_mass_model.hpp"
 #include "slalom/planning/primitive_generator.hpp"
 
+#include "../support/random_subgoal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,26 +80,6 @@ AircraftState level_start() {
   return s;
 }
 
-// A goal `steps` random primitives away (so it is reachable by construction), whose every segment the
-// space accepts.
-std::optional<LocalGoal> random_goal(std::mt19937_64& rng, const SpaceQuery& space, const AircraftState& start) {
-  const int steps = 10 + static_cast<int>(rng() % 6);
-  AircraftState s = start;
-  for (int i = 0; i < steps; ++i) {
-    const auto& entry = table().at(s.roll, s.pitch);
-    const MotionPrimitive& m = entry[rng() % entry.size()];
-    Eigen::Vector3d prev = s.position;
-    for (const auto& p : world_points(m, s)) {
-      if (!space.segment_free(prev, p, 0.0)) return std::nullopt;
-      prev = p;
-    }
-    s = apply(m, s);
-  }
-  LocalGoal goal;
-  goal.pose = {s.position, s.yaw, s.pitch};
-  return goal;
-}
-
 TEST(LocalSearch, ReachesRandomSubgoalsInFreeSpace) {
   const BoxWorld space({-500, -500, -500}, {500, 500, 500});
   LocalPlanner planner(table(), space, kLimits);
@@ -105,7 +87,7 @@ TEST(LocalSearch, ReachesRandomSubgoalsInFreeSpace) {
   int reached = 0, trials = 0;
   double expanded = 0;
   while (trials < 200) {
-    const auto goal = random_goal(rng, space, level_start());
+    const auto goal = test::random_subgoal(rng, table(), space, level_start());
     if (!goal) continue;
     ++trials;
     planner.reset(level_start(), *goal);
@@ -134,7 +116,7 @@ TEST(LocalSearch, NoReturnedPathEntersAnObstacle) {
   LocalPlanner planner(table(), space, kLimits);
   int found = 0, trials = 0;
   while (trials < 40) {
-    const auto goal = random_goal(rng, space, level_start());
+    const auto goal = test::random_subgoal(rng, table(), space, level_start());
     if (!goal) continue;
     ++trials;
     planner.reset(level_start(), *goal);

@@ -29,12 +29,13 @@ const PrimitiveTable& default_table() {
 
 TEST(PrimitiveTable, AboutFortyOnePrimitivesInEveryEntry) {
   const PrimitiveTable& table = default_table();
-  EXPECT_EQ(table.entry_count(), 35u);
+  EXPECT_EQ(table.entry_count(), 45u);
   for (int r = 0; r < table.roll_bins().count(); ++r)
-    for (int q = 0; q < table.pitch_bins().count(); ++q) EXPECT_GE(table.entry(r, q).size(), 20u) << r << "," << q;
-  EXPECT_GE(table.mean_primitives_per_entry(), 36.0);  // the pitch-limit bins lose the rows beyond it
-  EXPECT_LE(table.mean_primitives_per_entry(), 45.0);
-  EXPECT_EQ(table.entry(2, 3).size(), 45u);  // level, wings level: nothing saturates, nothing merges
+    for (int q = 0; q < table.pitch_bins().count(); ++q) EXPECT_GE(table.entry(r, q).size(), 25u) << r << "," << q;
+  // The paper's 41: the entries at the pitch limits keep fewer, as the pitch rate saturates there.
+  EXPECT_GE(table.mean_primitives_per_entry(), 40.0);
+  EXPECT_LE(table.mean_primitives_per_entry(), 42.0);
+  EXPECT_EQ(table.entry(2, 4).size(), 45u);  // level, wings level: nothing saturates, nothing merges
 }
 
 TEST(PrimitiveTable, EveryPrimitiveEndsInAStateWithATableEntry) {
@@ -47,7 +48,7 @@ TEST(PrimitiveTable, EveryPrimitiveEndsInAStateWithATableEntry) {
         EXPECT_FALSE(table.at(p.end.roll, p.end.pitch).empty());
         // And the bin is the nearest centre, so the discretisation error is at most half a bin.
         const int qe = table.pitch_bins().index(p.end.pitch);
-        EXPECT_LE(std::abs(table.pitch_bins().centre(qe) - p.end.pitch), 7.5 * std::numbers::pi / 180 + 1e-9);
+        EXPECT_LE(std::abs(table.pitch_bins().centre(qe) - p.end.pitch), 5.625 * std::numbers::pi / 180 + 1e-9);
       }
     }
   }

@@ -12,7 +12,7 @@ struct PrimitiveSettings {
   int vertical_targets = 5;  // rows of the waypoint grid
   int middle_points = 5;     // stored between start and end: one every 0.5 s by default
   int roll_bins = 5;         // table bins over [-max_roll, max_roll]
-  int pitch_bins = 7;        // table bins over [-mu_max, mu_max]: 15 degrees apart at mu_max = 45
+  int pitch_bins = 9;        // table bins over [-mu_max, mu_max]: 11.25 degrees apart at mu_max = 45
   double control_step = 0.1; // s between guidance commands while generating
 };
 
