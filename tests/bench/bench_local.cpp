@@ -1,6 +1,7 @@
 // slalom-bench local: the local best-first planner over the default primitive table, on random subgoals
 // 10-15 primitives away in free space and in an obstacle field, per heuristic; A* and weighted A*
-// for comparison; and the paper's Fig. 8 scene (h2 climbs over a wall that h1 goes around).
+// for comparison; the F-16 model side by side; and the paper's Fig. 8 scene (h2 climbs straight over a
+// wall, h1 turns around first).
 #include "bench.hpp"
 
 #include "slalom/planning/dubins_airplane.hpp"
@@ -10,6 +11,7 @@
 #include "slalom/planning/primitive_generator.hpp"
 #include "slalom/scene/analytic_space.hpp"
 
+#include "../support/fig8_scene.hpp"
 #include "../support/random_subgoal.hpp"
 
 #include <algorithm>
@@ -90,30 +92,44 @@ scene::AnalyticSpace obstacle_field() {
   return space;
 }
 
-// The paper's Fig. 8: a wall 6 m thick across the way (x 30..36), 40 m wide and 4 m higher than the
-// aircraft (y -20..20, z 0..54); the goal 34 m behind it at the start's altitude and heading. Climb slope 0.2 (the paper's setting), so the table is
-// generated for mu_max = atan(0.2).
+// The paper's Fig. 8 (tests/support/fig8_scene.hpp): h2 climbs straight over the wall, h1 turns around first.
 struct Fig8Result {
   bool found = false;
-  double climb_m = 0, lateral_m = 0;
+  std::uint64_t expanded = 0;
+  test::Fig8Passage passage;
 };
 
-Fig8Result fig8(const PrimitiveTable& table, const AircraftLimits& limits, LocalHeuristic h) {
+Fig8Result fig8(const PrimitiveTable& table, LocalHeuristic h) {
+  const test::Fig8Scene scene;
   scene::AnalyticSpace space(scene::WorldBounds{{-200, -200, 0}, {200, 200, 100}});
-  space.add(scene::BoxShape{{30, -20, 0}, {36, 20, 54}});
+  space.add(scene::BoxShape{scene.wall_min, scene.wall_max});
   LocalSearchSettings settings;
   settings.heuristic = h;
-  LocalPlanner planner(table, space, limits, settings);
+  LocalPlanner planner(table, space, test::fig8_limits(), settings);
   LocalGoal goal;
-  goal.pose = {{70, 0, 50}, 0.0, 0.0};
-  planner.reset(level_start(50), goal);
+  goal.pose = {scene.goal, 0.0, 0.0};
+  planner.reset(level_start(scene.start.z()), goal);
   Fig8Result out;
-  out.found = planner.run(StopCondition::after_expansions(20000)) == SearchStatus::found;
-  for (const auto& p : planner.path_points()) {
-    out.climb_m = std::max(out.climb_m, p.z() - 50.0);
-    out.lateral_m = std::max(out.lateral_m, std::abs(p.y()));
-  }
+  out.found = planner.run(StopCondition::after_expansions(test::kFig8MaxExpansions)) == SearchStatus::found;
+  out.expanded = planner.stats().expanded;
+  out.passage = test::fig8_passage(scene, planner.path_points(), planner.path());
   return out;
+}
+
+std::string fig8_json(const PrimitiveTable& table) {
+  std::ostringstream out;
+  out << "{";
+  for (const LocalHeuristic h : {LocalHeuristic::h1, LocalHeuristic::h2}) {
+    const Fig8Result r = fig8(table, h);
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "\"%s\": {\"found\": %s, \"expanded\": %llu, \"climb_m\": %.1f, \"lateral_m\": %.1f, \"turn_deg\": %.0f}",
+                  std::string(to_string(h)).c_str(), r.found ? "true" : "false",
+                  static_cast<unsigned long long>(r.expanded), r.passage.climb_m, r.passage.lateral_m, r.passage.turn_deg);
+    out << (h == LocalHeuristic::h1 ? "" : ", ") << buf;
+  }
+  out << "}";
+  return out.str();
 }
 
 // "primitives_per_node", "free" and "obstacles" (per heuristic) of one aircraft model's table.
@@ -141,13 +157,7 @@ std::string model_fields(const PrimitiveTable& table, const AircraftLimits& limi
 int run(std::span<const std::string_view> args, bool json) {
   const AircraftLimits limits;
   if (!args.empty() && args[0] == "fig8") {
-    AircraftLimits shallow = limits;
-    shallow.max_climb = std::atan(0.2);
-    const PrimitiveTable shallow_table = generate_primitives(PointMassModel(shallow));
-    for (const LocalHeuristic h : {LocalHeuristic::h1, LocalHeuristic::h2}) {
-      const Fig8Result r = fig8(shallow_table, shallow, h);
-      std::cout << to_string(h) << " found " << r.found << " climb " << r.climb_m << " lateral " << r.lateral_m << "\n";
-    }
+    std::cout << "{\"fig8\": " << fig8_json(generate_primitives(PointMassModel(test::fig8_limits()))) << "}\n";
     return 0;
   }
   const PrimitiveTable table = generate_primitives(PointMassModel(limits));
@@ -176,20 +186,8 @@ int run(std::span<const std::string_view> args, bool json) {
   }
   out << "}";
 
-  AircraftLimits shallow = limits;
-  shallow.max_climb = std::atan(0.2);
-  const PrimitiveTable shallow_table = generate_primitives(PointMassModel(shallow));
-  out << ", \"fig8\": {";
-  first = true;
-  for (const LocalHeuristic h : {LocalHeuristic::h1, LocalHeuristic::h2}) {
-    const Fig8Result r = fig8(shallow_table, shallow, h);
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "\"%s\": {\"found\": %s, \"climb_m\": %.1f, \"lateral_m\": %.1f}",
-                  std::string(to_string(h)).c_str(), r.found ? "true" : "false", r.climb_m, r.lateral_m);
-    out << (first ? "" : ", ") << buf;
-    first = false;
-  }
-  out << "}}\n";
+  out << ", \"fig8\": " << fig8_json(generate_primitives(PointMassModel(test::fig8_limits())));
+  out << "}\n";
   if (!json) std::cout << "local planner (JSON fields as in docs/benchmarks.md):\n";
   std::cout << out.str();
   return 0;

@@ -1,13 +1,16 @@
 #include "slalom/planning/dubins_airplane.hpp"
+#include "slalom/planning/local_heuristics.hpp"
 #include "slalom/planning/local_search.hpp"
 #include "slalom/planning/point_mass_model.hpp"
 #include "slalom/planning/primitive_generator.hpp"
 
+#include "../support/fig8_scene.hpp"
 #include "../support/random_subgoal.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -204,6 +207,45 @@ TEST(LocalSearch, InvalidStartAndBestPartialPath) {
   const double h_best = stuck.nodes()[stuck.best_node()].h;
   for (const auto& n : stuck.nodes()) EXPECT_GE(n.h, h_best);
   EXPECT_LT(h_best, stuck.nodes()[0].h);
+}
+
+// The paper's Fig. 8 (tests/support/fig8_scene.hpp): before a wall whose top lies in h1's helix cone,
+// h1 turns around before it climbs, h2 climbs straight over.
+TEST(LocalSearch, FigEightHTwoClimbsStraightOverWhereHOneTurnsAround) {
+  const test::Fig8Scene scene;
+  const AircraftLimits limits = test::fig8_limits();
+  // Why: just over the wall, h1 charges a helix turn and h2 about a metre.
+  const Pose over{{scene.wall_max.x(), 0, scene.wall_max.z() + 0.5}, 0, 0}, goal_pose{scene.goal, 0, 0};
+  const double l = scene.goal.x() - scene.wall_max.x();
+  const double helix = 2 * std::numbers::pi * limits.min_turn_radius;
+  EXPECT_NEAR(h1_heuristic(over, goal_pose, limits), l + helix, 1e-9);
+  EXPECT_LT(h2_heuristic(over, goal_pose, limits), l + 1.0);
+
+  const PrimitiveTable slope_table = generate_primitives(PointMassModel(limits));
+  const BoxWorld space({-200, -200, 0}, {200, 200, 100}, {{scene.wall_min, scene.wall_max}});
+  AircraftState start;
+  start.position = scene.start;
+  start.speed = limits.speed;
+  LocalGoal goal;
+  goal.pose = goal_pose;
+  std::map<LocalHeuristic, test::Fig8Passage> passage;
+  for (const LocalHeuristic h : {LocalHeuristic::h1, LocalHeuristic::h2}) {
+    LocalSearchSettings settings;
+    settings.heuristic = h;
+    LocalPlanner planner(slope_table, space, limits, settings);
+    planner.reset(start, goal);
+    ASSERT_EQ(planner.run(StopCondition::after_expansions(test::kFig8MaxExpansions)), SearchStatus::found) << to_string(h);
+    passage[h] = test::fig8_passage(scene, planner.path_points(), planner.path());
+  }
+  const double wall_height = scene.wall_max.z() - scene.start.z();
+  // Both pass over the wall (it is too wide to go round) ...
+  EXPECT_GE(passage[LocalHeuristic::h1].climb_m, wall_height);
+  EXPECT_GE(passage[LocalHeuristic::h2].climb_m, wall_height);
+  // ... h2 straight on, h1 after a turn-around: horizontal motion of about a helix.
+  EXPECT_LT(passage[LocalHeuristic::h2].turn_deg, 30.0);
+  EXPECT_LT(passage[LocalHeuristic::h2].lateral_m, 0.25 * limits.min_turn_radius);
+  EXPECT_GT(passage[LocalHeuristic::h1].turn_deg, 150.0);
+  EXPECT_GT(passage[LocalHeuristic::h1].lateral_m, limits.min_turn_radius);
 }
 
 }  // namespace
