@@ -8,6 +8,10 @@
 #include <limits>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace slalom::planning {
 
 namespace {
@@ -22,8 +26,8 @@ constexpr double kTinyDistance = 1e-9;
 // distance down to 4 - 1e-7, as OMPL): the path then misses the goal by that much, where the exact
 // answer would jump to a longer word.
 constexpr double kTangentSlack = 1e-7;
-// Words are solved when their lower bound is below the best length so far plus this (unit radius): the
-// bounds use signs that rounding may flip at quadrant borders.
+// Words are solved when their lower bound is below the best length so far plus this (unit radius), so
+// that rounding in a bound never drops a word that ties.
 constexpr double kBoundSlack = 1e-9;
 
 [[gnu::always_inline]] inline double wrap(double a) {  // to [0, 2 pi); a multiply and a truncation, as floor and division cost more here
@@ -32,8 +36,8 @@ constexpr double kBoundSlack = 1e-9;
   } else {
     a = std::fmod(a, kTwoPi);
   }
-  if (a < 0.0) a += kTwoPi;
-  return a >= kTwoPi - kAngleEps || a < 0.0 ? 0.0 : a;
+  a += static_cast<double>(a < 0.0) * kTwoPi;  // no branch: its sign is random
+  return (a >= kTwoPi - kAngleEps) | (a < 0.0) ? 0.0 : a;
 }
 
 // sin and cos of two angles (the start heading and the relative one), inlined and branch-free: with
@@ -68,7 +72,9 @@ struct SinCos {
   const auto quadrant = static_cast<std::size_t>(std::bit_cast<std::uint64_t>(shifted) & 3);
   const double r = (x - k * kPio2Hi) - k * kPio2Lo, z = r * r;
   const Double2 zz{z, z};
-  const Double2 p = p1 + zz * (p2 + zz * (p3 + zz * (p4 + zz * (p5 + zz * p6))));
+  // Estrin's scheme: half the dependent steps of Horner's.
+  const Double2 z2 = zz * zz;
+  const Double2 p = (p1 + p2 * zz) + z2 * ((p3 + p4 * zz) + z2 * (p5 + p6 * zz));
   const double sin_r = r + r * z * p[0], cos_r = (1.0 - 0.5 * z) + z * z * p[1];
   const double* q = kQuadrant[quadrant];
   return {q[0] * sin_r + q[1] * cos_r, q[2] * sin_r + q[3] * cos_r};
@@ -79,35 +85,45 @@ struct SinCos {
   return {sa.s, sa.c, sb.s, sb.c};
 }
 
-// The counter-clockwise angle in [0, 2 pi) of the vector (x, y) (any length but zero); angles within
-// kAngleEps of a full turn are 0. Inlined like sincos2(): an octant reduction with a single division to
-// |r| <= tan(pi/8), then fdlibm's minimax atan kernel (valid to 7/16, within an ulp or two of libm).
-// The arcs of the LSR and RSL words need one each.
+// sqrt of both lanes: one SSE2 instruction where there is SSE2 (std::sqrt checks for errno, a branch a
+// lane).
+[[gnu::always_inline]] inline Double2 sqrt2(Double2 a) {
+#if defined(__SSE2__)
+  return _mm_sqrt_pd(a);
+#else
+  return Double2{std::sqrt(a[0]), std::sqrt(a[1])};
+#endif
+}
+
+// The counter-clockwise angles in [0, 2 pi) of two vectors (x, y) (any length but zero), lane by lane;
+// angles within kAngleEps of a full turn are 0. Inlined and branch-free like sincos2(): an octant
+// reduction with a single division to |r| <= tan(pi/8), then fdlibm's minimax atan kernel (valid to
+// 7/16, within an ulp or two of libm).
+using Mask2 = long long __attribute__((vector_size(16)));
+[[gnu::always_inline]] inline Double2 angle_of2(Double2 x, Double2 y) {
+  const Double2 zero{0.0, 0.0}, pi{std::numbers::pi, std::numbers::pi}, two_pi{kTwoPi, kTwoPi};
+  const Double2 ax = x < zero ? -x : x, ay = y < zero ? -y : y;
+  const Double2 lo = ax < ay ? ax : ay, hi = ax < ay ? ay : ax;
+  const Mask2 past_eighth = lo > 0.41421356237309503 * hi;
+  const Double2 r = (past_eighth ? lo - hi : lo) / (past_eighth ? lo + hi : hi);
+  const Double2 base_hi = past_eighth ? Double2{7.85398163397448278999e-01, 7.85398163397448278999e-01} : zero;
+  const Double2 base_lo = past_eighth ? Double2{3.06161699786838301793e-17, 3.06161699786838301793e-17} : zero;
+  // fdlibm's atan kernel, its two polynomials in w = r^4 by Estrin's scheme (half Horner's latency).
+  const Double2 z = r * r, w = z * z, w2 = w * w;
+  const Double2 s1 = z * ((3.33333333333329318027e-01 + 1.42857142725034663711e-01 * w) +
+                          w2 * ((9.09088713343650656196e-02 + 6.66107313738753120669e-02 * w) +
+                                w2 * (4.97687799461593236017e-02 + 1.62858201153657823623e-02 * w)));
+  const Double2 s2 = w * ((-1.99999999998764832476e-01 + -1.11111104054623557880e-01 * w) +
+                          w2 * ((-7.69187620504482999495e-02 + -5.83357013379057348645e-02 * w) +
+                                w2 * -3.65315727442169155270e-02));
+  Double2 a = base_hi - ((r * (s1 + s2) - base_lo) - r);
+  a = ay > ax ? std::numbers::pi / 2 - a : a;
+  a = x < zero ? pi - a : a;
+  return y < zero ? (a < kAngleEps ? zero : two_pi - a) : a;  // a full turn less a hair is none
+}
 [[gnu::always_inline]] inline double angle_of(double x, double y) {
   assert(x != 0.0 || y != 0.0);
-  constexpr double kTanEighth = 0.41421356237309503;               // tan(pi/8), rounded down
-  constexpr double kQuarterHi = 7.85398163397448278999e-01;         // pi/4 split in a high and a low part
-  constexpr double kQuarterLo = 3.06161699786838301793e-17;
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double lo = std::min(ax, ay), hi = std::max(ax, ay);
-  const bool past_eighth = lo > kTanEighth * hi;  // then atan(lo/hi) = pi/4 + atan((lo - hi)/(lo + hi))
-  const double r = (past_eighth ? lo - hi : lo) / (past_eighth ? lo + hi : hi);
-  const double base_hi = past_eighth ? kQuarterHi : 0.0, base_lo = past_eighth ? kQuarterLo : 0.0;
-  const double z = r * r, w = z * z;
-  const double s1 =
-      z * (3.33333333333329318027e-01 +
-           w * (1.42857142725034663711e-01 +
-                w * (9.09088713343650656196e-02 +
-                     w * (6.66107313738753120669e-02 + w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
-  const double s2 =
-      w * (-1.99999999998764832476e-01 +
-           w * (-1.11111104054623557880e-01 +
-                w * (-7.69187620504482999495e-02 + w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
-  double a = base_hi - ((r * (s1 + s2) - base_lo) - r);  // atan(lo / hi) in [0, pi/4]
-  if (ay > ax) a = std::numbers::pi / 2 - a;
-  if (x < 0) a = std::numbers::pi - a;
-  if (y < 0) a = a < kAngleEps ? 0.0 : kTwoPi - a;  // a full turn less a hair is none
-  return a;
+  return angle_of2(Double2{x, x}, Double2{y, y})[0];
 }
 
 // Everything in units of the turning radius, in the frame of the start: start at the origin heading
@@ -156,7 +172,8 @@ Segments solve_ccc(const Problem& pb, const Candidate& c, bool left_first) {
   const double side = left_first ? h : -h;
   // The middle circle's centre relative to the first circle's; the heading where they meet is R90 of it.
   const double mx = 0.5 * c.vx + side * px, my = 0.5 * c.vy + side * py;
-  const double middle = kTwoPi - 2.0 * std::asin(std::min(0.25 * d, 1.0));
+  const double x = std::min(0.25 * d, 1.0);
+  const double middle = kTwoPi - 2.0 * angle_of(std::sqrt((1.0 - x) * (1.0 + x)), x);  // 2 pi - 2 asin(d / 4)
   if (left_first) {
     const double t = angle_of(-my, mx);
     return {t, middle, wrap(pb.turn_left - t + middle)};
@@ -175,27 +192,6 @@ Segments solve(const Problem& pb, const Candidate& c) {
     case DubinsWord::RLR: return solve_ccc(pb, c, false);
   }
   return {};
-}
-
-// Whether the CCW angle of vector a is at most that of b, both in [0, 2 pi), without trigonometry.
-[[gnu::always_inline]] inline bool angle_le(double ax, double ay, double bx, double by) {
-  const bool a_low = ay > 0 || (ay == 0 && ax >= 0);  // angle in [0, pi)
-  const bool b_low = by > 0 || (by == 0 && bx >= 0);
-  if (a_low != b_low) return a_low;
-  return ax * by - ay * bx >= 0;
-}
-
-// The length of an LSL (or, mirrored, RSR) path without trigonometry: the arcs add up to the net turn,
-// plus a full loop unless the straight's direction v lies on the turn from the start heading to the
-// goal's. (a0, b0): v in the frame of the start heading; (a1, b1): v in the frame of the goal heading;
-// (tx, ty): the net turn. The tolerances are those of angle_of() and wrap(), so that the result equals
-// the sum of the segments.
-[[gnu::always_inline]] inline double csc_same_length(double s, double turn, double a0, double b0, double a1, double b1, double tx, double ty) {
-  if (s < kTinyDistance) return s + turn;
-  const double tol = kAngleEps * s;
-  const bool on_turn = (a0 > 0 && std::abs(b0) < tol) || (a1 > 0 && std::abs(b1) < tol) ||
-                       angle_le(a0, b0, turn == 0.0 ? 1.0 : tx, turn == 0.0 ? 0.0 : ty);
-  return s + turn + (on_turn ? 0.0 : kTwoPi);
 }
 
 struct Best {
@@ -239,7 +235,8 @@ struct Best {
 // Without the asin: x <= asin(x) <= x + (pi/2 - 1) x^3 on [0, 1] bounds m, and where the bounds of
 // turn + m fall in one turn, the outer arcs are at least the lower one modulo 2 pi.
 [[gnu::always_inline]] inline bool ccc_may_beat(const Candidate& c, double turn, double best) {
-  if (!(best > std::numbers::pi && c.d2 < 16.0 && c.d2 > kTinyDistance * kTinyDistance)) return false;
+  // The distance test first: it is known early, best only after every other word.
+  if (!(c.d2 < 16.0 && c.d2 > kTinyDistance * kTinyDistance && best > std::numbers::pi)) return false;
   const double x = 0.25 * std::sqrt(c.d2);
   const double m_lo = kTwoPi - 2.0 * (x + (std::numbers::pi / 2 - 1.0) * x * x * x), m_hi = kTwoPi - 2.0 * x;
   const double lo = turn + m_lo, hi = turn + m_hi + kBoundSlack;  // both in [0, 4 pi)
@@ -268,57 +265,64 @@ Best shortest_unit(const Pose2D& start, const Pose2D& goal, double radius) {
   return best;
 }
 
-// The quadrant (0..3) of the CCW angle of (c, s) in [0, 2 pi); angles that angle_of() and wrap() snap to 0
-// (within `tol` below a full turn, tol scaled like (c, s)) count in the first.
-[[gnu::always_inline]] inline int quadrant(double c, double s, double tol) {
-  const bool lower = s < 0.0 && !(c > 0.0 && s > -tol);
-  return 2 * lower + (lower != (c < 0.0));
+// The shorter of LSL and RSR, in two lanes (RSR is LSL mirrored: every cross product negated), without
+// trigonometry: the arcs add up to the net turn, plus a full loop unless the straight's direction v lies
+// on the turn from the start heading to the goal's, an orientation test. The tolerances are those of
+// angle_of() and wrap(), so that the result equals the sum of the segments solve_csc_same() finds.
+[[gnu::always_inline]] inline double same_side_lengths(const Problem& pb) {
+  const Double2 zero{0.0, 0.0}, one{1.0, 1.0}, mirror{1.0, -1.0};
+  const Double2 vx{pb.l1x, pb.r1x}, vy{pb.l1y - 1.0, pb.r1y + 1.0};  // lane 0: LSL, lane 1: RSR
+  const Double2 d2 = vx * vx + vy * vy;
+  const Double2 s = sqrt2(d2);
+  const Double2 turn{pb.turn_left, pb.turn_right};
+  // v in the frame of the start heading (a0, b0) and of the goal heading (a1, b1); the net turn (tx, ty).
+  const Double2 a0 = vx, b0 = mirror * vy;
+  const Double2 a1 = pb.c1 * vx + pb.s1 * vy, b1 = mirror * (pb.c1 * vy - pb.s1 * vx);
+  const Mask2 no_turn = turn == zero;
+  const Double2 tx = no_turn ? one : Double2{pb.c1, pb.c1}, ty = no_turn ? zero : mirror * pb.s1;
+  const Double2 tol = kAngleEps * s;
+  const Double2 abs_b0 = b0 < zero ? -b0 : b0, abs_b1 = b1 < zero ? -b1 : b1;
+  // Whether the angle of v is at most that of the net turn, both in [0, 2 pi): by half planes, then orientation.
+  const Mask2 v_low = (b0 > zero) | ((b0 == zero) & (a0 >= zero)), t_low = (ty > zero) | ((ty == zero) & (tx >= zero));
+  const Mask2 le = ((v_low != t_low) & v_low) | ((v_low == t_low) & (a0 * ty - b0 * tx >= zero));
+  const Mask2 on_turn = ((a0 > zero) & (abs_b0 < tol)) | ((a1 > zero) & (abs_b1 < tol)) | le;
+  const Double2 loop = on_turn ? zero : Double2{kTwoPi, kTwoPi};
+  const Double2 len = s < kTinyDistance ? s + turn : s + turn + loop;
+  return std::min(len[0], len[1]);
 }
 
-// The length of an LSR (left_first) or RSL word, or +inf where a bound from the quadrants of its two
-// arcs alone shows it cannot beat `best`: the arc that ends in the lower quadrant is at least that
-// quadrant's start, and the arcs' difference is the net turn (left or right, by which is larger).
-[[gnu::always_inline]] inline double mixed_length(const Problem& pb, const Candidate& c, bool left_first, double best) {
-  const double s = std::sqrt(std::max(c.d2 - 4.0, 0.0));
-  const double k = left_first ? 2.0 : -2.0, sign = left_first ? 1.0 : -1.0;
-  const double wx = s * c.vx - k * c.vy, wy = s * c.vy + k * c.vx;  // the straight's direction, times |v|^2
-  const double tol = 2.0 * kAngleEps * c.d2;
-  // (cos, sin) of the first arc t and of the last arc q, times |v|^2.
-  const double ct = wx, st = sign * wy;
-  const double cq = pb.c1 * wx + pb.s1 * wy, sq = sign * (pb.c1 * wy - pb.s1 * wx);
-  const int it = quadrant(ct, st, tol), iq = quadrant(cq, sq, tol);
-  // t - q is the net turn of the word modulo 2 pi: left for LSR, right for RSL.
-  const double t_minus_q = left_first ? pb.turn_left : pb.turn_right;
-  const double q_minus_t = left_first ? pb.turn_right : pb.turn_left;
-  constexpr double kPi = std::numbers::pi;
-  const double arcs = it > iq   ? iq * kPi + t_minus_q
-                      : it < iq ? it * kPi + q_minus_t
-                                : it * kPi + std::min(t_minus_q, q_minus_t);
-  if (s + std::max(arcs, (it + iq) * (kPi / 2)) >= best + kBoundSlack) return std::numeric_limits<double>::infinity();
-  const double t = angle_of(ct, st);
-  return s + t + wrap(left_first ? t - pb.turn_left : pb.turn_left + t);
+// The shorter of LSR and RSL (+inf where neither exists), both solved at once in the two lanes of a
+// register, unconditionally: deciding which of them to solve cost more than solving both.
+[[gnu::always_inline]] inline double mixed_lengths(const Problem& pb) {
+  const Double2 zero{0.0, 0.0}, two_pi{kTwoPi, kTwoPi}, inf = zero + std::numeric_limits<double>::infinity();
+  const Double2 vx{pb.r1x, pb.l1x}, vy{pb.r1y - 1.0, pb.l1y + 1.0};  // lane 0: LSR, lane 1: RSL
+  const Double2 d2 = vx * vx + vy * vy, straight2 = d2 - 4.0;
+  const Double2 s = sqrt2(straight2 > 0.0 ? straight2 : Double2{0.0, 0.0});
+  const Double2 k{2.0, -2.0};
+  // The straight's direction (times |v|^2) as in solve_csc_mixed(); the first arc t is its angle, for
+  // RSL clockwise.
+  const Double2 wx = s * vx - k * vy, wy = s * vy + k * vx;
+  const Double2 t = angle_of2(wx, Double2{1.0, -1.0} * wy);
+  // The last arc: wrap(t - turn) for LSR, wrap(turn + t) for RSL, with t, turn in [0, 2 pi).
+  Double2 q = t + Double2{-pb.turn_left, pb.turn_left};
+  q = q < zero ? q + two_pi : q;
+  q = q >= two_pi ? q - two_pi : q;
+  q = q >= kTwoPi - kAngleEps ? zero : q;
+  const Double2 len = d2 >= 4.0 - kTangentSlack ? s + t + q : inf;
+  return std::min(len[0], len[1]);
 }
 
-// The length alone: LSL and RSR without trigonometry, the mixed words only where their quadrant bound
-// can beat those, CCC rarely.
+// The length alone: the four CSC words unconditionally, two at a time, CCC rarely.
 [[gnu::always_inline]] inline double shortest_unit_length(const Pose2D& start, const Pose2D& goal, double radius) {
   const Problem pb = make_problem(start, goal, radius);
-  const Candidate l = lsl(pb), r = rsr(pb);
-  const double c1 = pb.c1, s1 = pb.s1;
-  double best = std::min(
-      csc_same_length(std::sqrt(l.d2), pb.turn_left, l.vx, l.vy, c1 * l.vx + s1 * l.vy, c1 * l.vy - s1 * l.vx, c1, s1),
-      // RSR is LSL mirrored: negate every cross product.
-      csc_same_length(std::sqrt(r.d2), pb.turn_right, r.vx, -r.vy, c1 * r.vx + s1 * r.vy, -(c1 * r.vy - s1 * r.vx), c1,
-                      -s1));
-  if (const Candidate c = lsr(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, true, best));
-  if (const Candidate c = rsl(pb); mixed_may_beat(pb, c, best)) best = std::min(best, mixed_length(pb, c, false, best));
+  double best = std::min(same_side_lengths(pb), mixed_lengths(pb));
   const auto ccc = [&](const Candidate& c, double turn) {
     if (!ccc_may_beat(c, turn, best)) return;
     const Segments seg = solve(pb, c);
     best = std::min(best, seg[0] + seg[1] + seg[2]);
   };
-  ccc(rlr(r), pb.turn_right);
-  ccc(lrl(l), pb.turn_left);
+  ccc(rlr(rsr(pb)), pb.turn_right);
+  ccc(lrl(lsl(pb)), pb.turn_left);
   return best;
 }
 
