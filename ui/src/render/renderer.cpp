@@ -99,7 +99,7 @@ layout(location = 1) in vec4 a_rgba;
 uniform mat4 u_view_proj;
 uniform vec4 u_tint;
 uniform float u_point_size;
-out vec4 v_rgba;
+flat out vec4 v_rgba;  // every line and point has one colour: no interpolation to set up or evaluate
 void main() {
   gl_Position = u_view_proj * vec4(a_position, 1.0);
   gl_PointSize = u_point_size;
@@ -108,14 +108,14 @@ void main() {
 )";
 
 const char* const kLineFragment = R"(#version 330 core
-in vec4 v_rgba;
+flat in vec4 v_rgba;
 out vec4 frag;
 void main() { frag = v_rgba; }
 )";
 
 // Round points. A separate program: a shader that can discard loses early depth testing.
 const char* const kPointFragment = R"(#version 330 core
-in vec4 v_rgba;
+flat in vec4 v_rgba;
 out vec4 frag;
 void main() {
   if (length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
@@ -223,6 +223,7 @@ struct Renderer::Impl {
   GLuint line = 0;
   GLuint point = 0;
   Buffer cube, sphere, gate_hoop, gate_arrow, glyph;
+  std::optional<Buffer> aircraft_mesh;
   std::map<std::string, Buffer> meshes;
   GLuint voxel_vao = 0, voxel_instances = 0;
   GLsizei voxel_count = 0;
@@ -372,6 +373,7 @@ Renderer::~Renderer() {
     b->destroy();
   }
   for (auto& [file, b] : r.meshes) b.destroy();
+  if (r.aircraft_mesh) r.aircraft_mesh->destroy();
   glDeleteBuffers(1, &r.voxel_instances);
   glDeleteVertexArrays(1, &r.voxel_vao);
   glDeleteProgram(r.lit);
@@ -434,6 +436,11 @@ void Renderer::set_overlays(const Overlays& overlays) {
   r.aircraft_direction = overlays.aircraft_direction;
 }
 
+void Renderer::set_aircraft_mesh(const TriangleMesh& mesh) {
+  if (impl_->aircraft_mesh) impl_->aircraft_mesh->destroy();
+  impl_->aircraft_mesh = lit_buffer(render::flat_triangles(mesh));
+}
+
 void Renderer::set_selection(std::optional<scene::ItemRef> item) { impl_->selection = item; }
 
 void Renderer::set_highlighted(std::vector<scene::ItemRef> items) { impl_->highlighted = std::move(items); }
@@ -486,10 +493,13 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
              r.colour_of({Kind::start, 0}, kStart));
   if (r.aircraft_position) {
     const Eigen::Vector3d d = r.aircraft_direction.normalized();
-    r.draw_lit(r.glyph,
-               oriented_frame(*r.aircraft_position, std::atan2(d.y(), d.x()), std::asin(std::clamp(d.z(), -1.0, 1.0))) *
-                   Eigen::Translation3d(-0.5 * marker, 0, 0) * Eigen::Scaling(marker),
-               kAircraft);
+    const Eigen::Affine3d frame =
+        oriented_frame(*r.aircraft_position, std::atan2(d.y(), d.x()), std::asin(std::clamp(d.z(), -1.0, 1.0)));
+    if (r.aircraft_mesh) {
+      r.draw_lit(*r.aircraft_mesh, frame * Eigen::Scaling(marker), kAircraft);
+    } else {
+      r.draw_lit(r.glyph, frame * Eigen::Translation3d(-0.5 * marker, 0, 0) * Eigen::Scaling(marker), kAircraft);
+    }
   }
   const auto draw_obstacles = [&](bool known) {
     for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
@@ -530,7 +540,11 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
   if (r.segments.count > 0) {
     glBindVertexArray(r.segments.vao);
     glLineWidth(1.0f);
+    // Search trees are dense 1 px lines: single-sample coverage costs llvmpipe about 40 % less than 4x
+    // multisampled coverage, and aliasing hardly shows in them.
+    glDisable(GL_MULTISAMPLE);
     glDrawArrays(GL_LINES, 0, r.segments.count);
+    glEnable(GL_MULTISAMPLE);
   }
   if (r.points.count > 0) {
     glUseProgram(r.point);
