@@ -172,7 +172,9 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
                                const Eigen::Vector3d& exit_direction) {
   const auto t0 = std::chrono::steady_clock::now();
-  LocalPlan plan = local_->plan(model_->state(), goal, known(), settings_.clearance_margin);
+  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
+  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
+  LocalPlan plan = local_->plan(model_->state(), goal, known(), settings_.clearance_margin + 0.5);
   const double ms = elapsed_ms(t0);
   result_.events.push_back({kind, model_->state().time, plan.found, plan.expanded, ms});
   result_.local_time_ms += ms;
