@@ -65,6 +65,8 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   path_arc_.clear();
   gate_tags_.clear();
   follower_.reset();
+  step_index_ = 0;
+  prediction_ = {};
   last_sample_time_ = model_->state().time;
   result_.trajectory.clear();
   record_sample();
@@ -95,12 +97,14 @@ FlightStatus FlightRuntime::step() {
   const Eigen::Vector3d before = model_->state().position;
 
   const bool changed = problem_.world->sense(before, problem_.sensor_range);
+  if (changed) prediction_.checked = 0;
   if (changed || model_->state().time - last_emergency_update_ >= settings_.emergency_period - 1e-9) update_emergency();
   // The path ahead is checked every step, not only when the map changes: an obstacle sensed at the edge of
   // the range may lie further along a curving path than the horizon, and comes into it later.
   if (!flying_emergency_ && handle_blockage()) refine_gate();
 
   model_->advance(follower_->command(model_->state()), dt);
+  ++step_index_;
   const AircraftState now = model_->state();
   if (now.time - last_sample_time_ >= settings_.sample_period - 1e-9) record_sample();
 
@@ -140,6 +144,7 @@ void FlightRuntime::follow(std::vector<Eigen::Vector3d> points, std::vector<int>
   path_arc_ = arc_lengths(path_);
   gate_tags_ = std::move(gate_tags);
   follower_.emplace(guidance_, path_);
+  ++path_version_;
 }
 
 std::optional<double> FlightRuntime::next_gate_arc() const {
@@ -165,6 +170,7 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   std::vector<int> tags(route->points.size(), -1);
   for (std::size_t k = 0; k < route->gate_points.size(); ++k) tags[route->gate_points[k]] = static_cast<int>(next_gate_ + k);
   follow(route->points, std::move(tags));
+  check_astray_ = true;
   gate_refined_ = false;
   return true;
 }
@@ -201,7 +207,46 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   return true;
 }
 
-std::optional<std::pair<double, double>> FlightRuntime::blocked_ahead() const {
+std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {
+  TrackPrediction& p = prediction_;
+  if (p.path_version != path_version_ || !p.model) {
+    p = {};
+    p.path_version = path_version_;
+    p.first_step = step_index_;
+    p.model = model_->clone();
+    p.follower = *follower_;
+  }
+  const std::size_t flown = std::min(step_index_ - p.first_step, p.points.size());
+  p.points.erase(p.points.begin(), p.points.begin() + static_cast<std::ptrdiff_t>(flown));
+  p.progress.erase(p.progress.begin(), p.progress.begin() + static_cast<std::ptrdiff_t>(flown));
+  p.checked -= std::min(p.checked, flown);
+  p.first_step = step_index_;
+  // As far ahead as the sensor sees; the path past its end is extended straight on.
+  const double dt = settings_.control_step;
+  const auto steps = static_cast<std::size_t>(std::ceil(problem_.sensor_range / model_->limits().speed / dt));
+  while (p.points.size() < steps) {
+    p.model->advance(p.follower->command(p.model->state()), dt);
+    p.points.push_back(p.model->state().position);
+    p.progress.push_back(p.follower->progress());
+  }
+  // Too close: half the margin of the plans (the prediction is exact, the margin is for the map's
+  // resolution). Astray: a turn radius from the path, where the guidance no longer tracks it (an aircraft
+  // that cannot climb as steeply as the lattice route while turning circles below it); a local plan of
+  // the model's own primitives is tried once, else the route is kept. Up to the next gate only: the
+  // approach is refined there, and the path beyond is checked once the gate is passed.
+  const double near = 0.5 * settings_.clearance_margin;
+  const double astray = model_->limits().min_turn_radius;
+  const double gate_arc = next_gate_arc().value_or(path_arc_.back());
+  for (; p.checked < p.points.size() && p.progress[p.checked] <= gate_arc; ++p.checked) {
+    const Eigen::Vector3d& x = p.points[p.checked];
+    const double s = p.progress[p.checked];
+    if (known().clearance(x, near) < near) return Blockage{s, s};
+    if (check_astray_ && (x - follower_->point_at(s)).norm() > astray) return Blockage{s, s, true};
+  }
+  return std::nullopt;
+}
+
+std::optional<FlightRuntime::Blockage> FlightRuntime::blocked_ahead() {
   // Walk the path ahead in pieces of at most kPiece metres, so the blockage is located to that precision
   // however long the path's segments are.
   constexpr double kPiece = 4.0;
@@ -209,16 +254,20 @@ std::optional<std::pair<double, double>> FlightRuntime::blocked_ahead() const {
   const double s0 = follower_->progress();
   const double horizon = s0 + problem_.sensor_range;
   const double end = path_arc_.back();
-  std::optional<std::pair<double, double>> blocked;
+  std::optional<Blockage> blocked;
   for (double s = s0; s < end; s += kPiece) {
     if (!blocked && s > horizon) break;
     const double next = std::min(s + kPiece, end);
     if (!known().segment_free(follower_->point_at(s), follower_->point_at(next), margin)) {
-      if (!blocked) blocked.emplace(s, next);
-      blocked->second = next;
+      if (!blocked) blocked = Blockage{s, next};
+      blocked->last = next;
     } else if (blocked) {
       break;
     }
+  }
+  if (const auto trouble = predicted_trouble(); trouble && (!blocked || trouble->first < blocked->first)) {
+    blocked = trouble;
+    blocked->first = blocked->last = std::max(trouble->first, s0);
   }
   return blocked;
 }
@@ -240,10 +289,11 @@ bool FlightRuntime::handle_blockage() {
       continue;
     }
     ++detours;
+    if (blocked->advisory) check_astray_ = false;
     // The subgoal: free path `subgoal_beyond` past the blockage, or the next gate if that comes first.
     const double end = path_arc_.back();
     const double margin = settings_.clearance_margin;
-    double s = blocked->second + settings_.subgoal_beyond;
+    double s = blocked->last + settings_.subgoal_beyond;
     while (s < end && known().clearance(follower_->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
     LocalGoal goal;
     Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
@@ -259,7 +309,7 @@ bool FlightRuntime::handle_blockage() {
     } else {
       goal.pose = pose_along(follower_->point_at(s), direction);
     }
-    if (plan_local(goal, kind, s, direction)) continue;
+    if (plan_local(goal, kind, s, direction) || blocked->advisory) continue;
     if (replanned || !plan_global(PlanEvent::Kind::global_replan)) break;
     replanned = true;
     detours = 0;

@@ -105,7 +105,14 @@ class FlightRuntime {
   void follow(std::vector<Eigen::Vector3d> points, std::vector<int> gate_tags);
   bool plan_global(PlanEvent::Kind kind);
   bool plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc, const Eigen::Vector3d& exit_direction);
-  std::optional<std::pair<double, double>> blocked_ahead() const;  // [first, last] blocked arc
+  // The first blocked stretch of path ahead: the path itself, or where the predicted track comes too close
+  // to an obstacle, or strays from the path (advisory: worth a local plan, not a replan).
+  struct Blockage {
+    double first, last;  // arc lengths on the path
+    bool advisory = false;
+  };
+  std::optional<Blockage> blocked_ahead();
+  std::optional<Blockage> predicted_trouble();
   bool handle_blockage();
   LocalGoal gate_goal(const Gate& gate) const;
   void refine_gate();
@@ -114,6 +121,19 @@ class FlightRuntime {
   void record_sample();
   void finish(FlightStatus status, std::string reason = {});
   std::optional<double> next_gate_arc() const;
+
+  // The track the aircraft will fly on the current path: a copy of the model and the follower simulated
+  // ahead. Exact while the path stays the same (the flight is deterministic), so it is only extended, and
+  // recomputed when the path changes; its points are rechecked when the map changes.
+  struct TrackPrediction {
+    std::size_t path_version = 0;
+    std::size_t first_step = 0;           // control step after which points.front() is reached
+    std::vector<Eigen::Vector3d> points;  // predicted position after each control step
+    std::vector<double> progress;         // the follower's progress on the path at each of them
+    std::size_t checked = 0;              // leading points found clear of obstacles and close to the path
+    std::unique_ptr<AircraftModel> model; // state at the last point
+    std::optional<PathFollower> follower;
+  };
 
   std::unique_ptr<AircraftModel> model_;
   GlobalRoutePlanner* global_;
@@ -128,6 +148,10 @@ class FlightRuntime {
   std::vector<double> path_arc_;  // arc length at each path point
   std::vector<int> gate_tags_;  // per path point: the gate it is the centre of, or -1
   std::optional<PathFollower> follower_;
+  std::size_t path_version_ = 0;  // counts follow() calls
+  bool check_astray_ = false;     // on a global route until a local plan was tried for it
+  std::size_t step_index_ = 0;    // control steps flown
+  TrackPrediction prediction_;
   std::size_t next_gate_ = 0;
   bool gate_refined_ = false;
   bool flying_emergency_ = false;
