@@ -52,11 +52,9 @@ TEST(CliGeneratedCourses, TwentyCoursesAreFlownByThePointMassModelAndPassTheChec
   EXPECT_GE(replans, 1u);
 }
 
-// The F-16 takes about 3 s to generate its primitive table on every `slalom plan`: a subset of the courses.
-// Seed 9 is left out: the F-16 passes its second gate 19.8 degrees off the normal, and the 0.5 s samples
-// show 20.x (docs/runtime.md, Known limitations).
-TEST(CliGeneratedCourses, TheF16FliesFourCoursesAndPassesTheCheckerWithItsMeasuredLimits) {
-  for (const std::uint32_t seed : {1u, 5u, 13u, 17u})
+// The F-16 takes about 3 s to generate its primitive table on every `slalom plan`: every fourth course.
+TEST(CliGeneratedCourses, TheF16FliesEveryFourthCourseAndPassesTheCheckerWithItsMeasuredLimits) {
+  for (std::uint32_t seed = 1; seed <= kCourses; seed += 4)
     fly_and_check(slalom::test::CourseGenerator(seed).make(), "seed" + std::to_string(seed), "f16", slalom::test::FlightLimits::f16());
 }
 

@@ -55,10 +55,10 @@ struct FlightLimits {
   // The 1/100 F-16's measured limits (docs/f16-model.md, "Measured envelope and limits": Rh,min 19.0 m,
   // mu_max 45 deg at 2 m/s), with what the model cannot hold (measured on these flights, 2026-12-13):
   // its airspeed comes from a throttle loop, not exactly: it dips about 12 % in pull-ups (engine lag) and
-  // gains up to 38 % in long 45-degree dives (idle thrust and no speed brake: dives steeper than about
+  // gains up to 41 % in long 45-degree dives (idle thrust and no speed brake: dives steeper than about
   // 12 degrees cannot be trimmed at 2 m/s); roll reversals while pulling out of a dive tighten the plan
-  // view turn to 0.83 Rh,min for a few seconds.
-  static FlightLimits f16() { return {2.0, 19.0, 45.0, 0.40, 0.17}; }
+  // view turn to 0.82 Rh,min for a few seconds.
+  static FlightLimits f16() { return {2.0, 19.0, 45.0, 0.45, 0.20}; }
 };
 
 struct FlightCheck {

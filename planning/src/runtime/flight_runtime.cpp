@@ -117,8 +117,13 @@ FlightStatus FlightRuntime::step() {
     return result_.status;
   }
   const Gate& gate = problem_.gates[next_gate_];
-  if (const auto crossing = cross_gate(gate, before, now.position, problem_.align_tolerance, 3.0 * gate.radius)) {
-    if (crossing->passed) {
+  const auto crossing = cross_gate(gate, before, now.position, problem_.align_tolerance, 3.0 * gate.radius);
+  // Past the gate's point of the path without crossing its plane near the disc is a miss too (the
+  // predicted track is checked up to that point only).
+  const auto gate_arc = next_gate_arc();
+  const bool went_past = !crossing && gate_arc && follower_->progress() > *gate_arc + 3.0 * gate.radius;
+  if (crossing || went_past) {
+    if (crossing && crossing->passed) {
       result_.gates_passed.push_back({next_gate_, now.time, crossing->point, crossing->offset, crossing->angle});
       ++next_gate_;
       gate_refined_ = false;
@@ -191,10 +196,14 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   result_.local_plans.push_back(std::move(plan));
   if (!usable) return false;
 
-  // The local path, a short run along the goal direction, then the old path beyond the goal.
+  // The local path, a short run along the goal direction (for a gate: through its centre, the approach
+  // ends that run before it), then the old path beyond the goal.
   std::vector<int> tags(points.size(), -1);
-  if (kind == PlanEvent::Kind::local_gate) tags.back() = static_cast<int>(next_gate_);
   const double run = 0.5 * model_->limits().min_turn_radius;
+  if (kind == PlanEvent::Kind::local_gate) {
+    points.push_back(problem_.gates[next_gate_].position);
+    tags.push_back(static_cast<int>(next_gate_));
+  }
   points.push_back(points.back() + exit_direction.normalized() * run);
   tags.push_back(-1);
   for (std::size_t i = 0; i < path_.size(); ++i) {
@@ -320,9 +329,11 @@ bool FlightRuntime::handle_blockage() {
 }
 
 LocalGoal FlightRuntime::gate_goal(const Gate& gate) const {
-  // Tight enough that the short run along the normal after it passes the disc well inside and aligned.
+  // Half a turn radius before the gate, on its axis: the straight run from there through the centre
+  // passes the disc well inside and aligned even when the aircraft lags the curve of its approach.
   const double angle = 0.5 * problem_.align_tolerance;
-  return {pose_along(gate.position, gate.normal), 0.4 * gate.radius, angle, angle};
+  const Eigen::Vector3d before = gate.position - 0.5 * model_->limits().min_turn_radius * gate.normal;
+  return {pose_along(before, gate.normal), 0.4 * gate.radius, angle, angle};
 }
 
 void FlightRuntime::refine_gate() {
