@@ -13,7 +13,7 @@ class LocalSearchPlanner final : public LocalPathPlanner {
  public:
   // max_expansions bounds one search; an expansion count, not a deadline, keeps the flight deterministic.
   LocalSearchPlanner(const PrimitiveTable& table, const AircraftLimits& limits, const LocalSearchSettings& settings = {},
-                     std::uint64_t max_expansions = 5000);
+                     std::uint64_t max_expansions = 2500);
 
   LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) override;
 
