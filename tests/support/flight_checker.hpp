@@ -53,12 +53,13 @@ struct FlightLimits {
   // The course's own aircraft block (the point-mass model flies exactly these).
   static FlightLimits of(const scene::AircraftSpec& a) { return {a.speed, a.min_turn_radius, a.max_climb_deg}; }
   // The 1/100 F-16's measured limits (docs/f16-model.md, "Measured envelope and limits": Rh,min 19.0 m,
-  // mu_max 45 deg at 2 m/s), with what the model cannot hold (measured on these flights, 2026-12-13):
-  // its airspeed comes from a throttle loop, not exactly: it dips about 12 % in pull-ups (engine lag) and
-  // gains up to 41 % in long 45-degree dives (idle thrust and no speed brake: dives steeper than about
-  // 12 degrees cannot be trimmed at 2 m/s); roll reversals while pulling out of a dive tighten the plan
-  // view turn to 0.82 Rh,min for a few seconds.
-  static FlightLimits f16() { return {2.0, 19.0, 45.0, 0.45, 0.20}; }
+  // mu_max 45 deg at 2 m/s), with what the model cannot hold (measured on the generated and shipped
+  // courses, 2026-12-13): its airspeed comes from a throttle loop, not exactly: it dips about 13 % in
+  // pull-ups (engine lag) and gains up to 32 % in dives (idle thrust and no speed brake: dives steeper
+  // than about 12 degrees cannot be trimmed at 2 m/s; the autopilot's overspeed protection levels off);
+  // roll reversals while pulling out of a dive tighten the plan-view turn to about 0.82 Rh,min for a few
+  // seconds.
+  static FlightLimits f16() { return {2.0, 19.0, 45.0, 0.35, 0.20}; }
 };
 
 struct FlightCheck {

@@ -61,7 +61,11 @@ Controls Autopilot::update(const StateVector& x, double normal_load_factor, cons
 
   // Flight path -> load factor -> elevator (positive elevator pitches nose down).
   const double gamma = flight_path_angle(x);
-  const double gamma_command = std::clamp(command.gamma, -limits_.max_climb, limits_.max_climb);
+  // Overspeed protection: idle thrust cannot hold the speed in a dive steeper than about 12 degrees and
+  // there is no speed brake, so the dive floor rises from -max_climb at 3 % overspeed to level at 15 %.
+  const double overspeed = (vt - command.vt_fps) / command.vt_fps;
+  const double dive_floor = -limits_.max_climb * std::clamp((0.15 - overspeed) / 0.12, 0.0, 1.0);
+  const double gamma_command = std::clamp(command.gamma, dive_floor, limits_.max_climb);
   const double path_rate = kPathGain * (gamma_command - gamma);
   // Banked, the lift also curves the path horizontally, by n g sin(phi) / (V cos(gamma))^2: bound n so that
   // this never exceeds the level turn at the bank limit, g tan(max_bank) / V^2 (steady turns within the
