@@ -58,9 +58,8 @@ TEST(CliGeneratedCourses, TheF16FliesEveryFourthCourseAndPassesTheCheckerWithIts
     fly_and_check(slalom::test::CourseGenerator(seed).make(), "seed" + std::to_string(seed), "f16", slalom::test::FlightLimits::f16());
 }
 
-// two-gates is not flown yet by the F-16 (docs/runtime.md, Known limitations).
 TEST(CliGeneratedCourses, TheF16FliesTheShippedCourses) {
-  for (const char* name : {"default", "ten-gates"}) {
+  for (const char* name : {"default", "two-gates", "ten-gates"}) {
     const fs::path file = fs::path(SLALOM_SOURCE_DIR) / "assets/courses" / (std::string(name) + ".course.json");
     const auto load = slalom::scene::load_course(file);
     ASSERT_TRUE(load.ok()) << load.message();
