@@ -1,5 +1,8 @@
 #include "slalom/ui/search_debugger.hpp"
 
+#include "slalom/ui/global_search_recording.hpp"
+#include "slalom/ui/table_one_chart.hpp"
+
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -12,14 +15,12 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
 namespace slalom::ui {
 
 using planning::GlobalHeuristicKind;
-using planning::SearchEventKind;
 
 namespace {
 
@@ -86,6 +87,7 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   table_->setHorizontalHeaderLabels({tr("heuristic"), tr("expanded"), tr("revisited"), tr("generated"), tr("cost m"), tr("time ms")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  chart_ = new TableOneChart;
 
   auto* top = new QHBoxLayout;
   top->addWidget(heuristic_box_);
@@ -103,6 +105,7 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   layout->addWidget(status_);
   layout->addWidget(node_);
   layout->addWidget(table_);
+  layout->addWidget(chart_);
 
   connect(search_button, &QPushButton::clicked, this, [this] { search(); });
   connect(compare_button, &QPushButton::clicked, this, &SearchDebugger::compare);
@@ -153,17 +156,10 @@ bool SearchDebugger::search() {
     status_->setText(tr("Cannot search: %1").arg(e.what()));
     return false;
   }
-  planning::SearchTrace trace;
-  search_.set_trace(&trace);
-  const auto t0 = std::chrono::steady_clock::now();
-  search_.reset(context_->problem());
-  search_.run();
-  search_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  search_.set_trace(nullptr);
-  positions_.clear();
-  positions_.reserve(search_.nodes().size());
-  for (const auto& n : search_.nodes()) positions_.push_back(context_->geometry().centre(n.state.cell()).cast<float>());
-  player_.emplace(std::move(trace));
+  RecordedGlobalSearch recorded = record_global_search(search_, *context_);
+  search_ms_ = recorded.time_ms;
+  positions_ = std::move(recorded.positions);
+  player_.emplace(std::move(recorded.trace));
   timeline_->setRange(0, static_cast<int>(player_->size()));
   refresh();
   return true;
@@ -171,21 +167,13 @@ bool SearchDebugger::search() {
 
 void SearchDebugger::step(int expansions) {
   if (!player_) return;
-  for (int done = 0; done < expansions && player_->step_forward();)
-    if (player_->trace()[player_->cursor() - 1].kind == SearchEventKind::closed) {
-      ++done;
-      // The events an expansion opens belong to it: stop before the next expansion.
-      while (!player_->at_end() && player_->trace()[player_->cursor()].kind != SearchEventKind::closed)
-        player_->step_forward();
-    }
+  step_expansions(*player_, expansions);
   refresh();
 }
 
 void SearchDebugger::step_back(int expansions) {
   if (!player_) return;
-  // Undoing an expansion's `closed` event lands just before it, where step() stops too.
-  for (int done = 0; done < expansions && player_->step_back();)
-    if (player_->trace()[player_->cursor()].kind == SearchEventKind::closed) ++done;
+  step_back_expansions(*player_, expansions);
   refresh();
 }
 
@@ -217,6 +205,7 @@ void SearchDebugger::compare() {
     return;
   }
   table_->setRowCount(0);
+  std::vector<TableOneRow> rows;
   for (const GlobalHeuristicKind k : kHeuristics) {
     const planning::GlobalPlanResult r = planner_.plan(global_request(*course_, *environment_, k));
     const int row = table_->rowCount();
@@ -226,6 +215,8 @@ void SearchDebugger::compare() {
                             r.status == planning::SearchStatus::found ? QString::number(r.cost, 'f', 1) : status_name(r.status),
                             QString::number(r.time_ms, 'f', 1)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    rows.push_back({cells[0], r.stats.expanded, r.stats.revisited, r.time_ms});
+    chart_->set_rows(rows);
   }
 }
 
