@@ -65,6 +65,8 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   path_arc_.clear();
   gate_tags_.clear();
   follower_.reset();
+  step_index_ = 0;
+  prediction_ = {};
   last_sample_time_ = model_->state().time;
   result_.trajectory.clear();
   record_sample();
@@ -95,12 +97,14 @@ FlightStatus FlightRuntime::step() {
   const Eigen::Vector3d before = model_->state().position;
 
   const bool changed = problem_.world->sense(before, problem_.sensor_range);
+  if (changed) prediction_.checked = 0;
   if (changed || model_->state().time - last_emergency_update_ >= settings_.emergency_period - 1e-9) update_emergency();
   // The path ahead is checked every step, not only when the map changes: an obstacle sensed at the edge of
   // the range may lie further along a curving path than the horizon, and comes into it later.
   if (!flying_emergency_ && handle_blockage()) refine_gate();
 
   model_->advance(follower_->command(model_->state()), dt);
+  ++step_index_;
   const AircraftState now = model_->state();
   if (now.time - last_sample_time_ >= settings_.sample_period - 1e-9) record_sample();
 
@@ -113,8 +117,13 @@ FlightStatus FlightRuntime::step() {
     return result_.status;
   }
   const Gate& gate = problem_.gates[next_gate_];
-  if (const auto crossing = cross_gate(gate, before, now.position, problem_.align_tolerance, 3.0 * gate.radius)) {
-    if (crossing->passed) {
+  const auto crossing = cross_gate(gate, before, now.position, problem_.align_tolerance, 3.0 * gate.radius);
+  // Past the gate's point of the path without crossing its plane near the disc is a miss too (the
+  // predicted track is checked up to that point only).
+  const auto gate_arc = next_gate_arc();
+  const bool went_past = !crossing && gate_arc && follower_->progress() > *gate_arc + 3.0 * gate.radius;
+  if (crossing || went_past) {
+    if (crossing && crossing->passed) {
       result_.gates_passed.push_back({next_gate_, now.time, crossing->point, crossing->offset, crossing->angle});
       ++next_gate_;
       gate_refined_ = false;
@@ -140,6 +149,7 @@ void FlightRuntime::follow(std::vector<Eigen::Vector3d> points, std::vector<int>
   path_arc_ = arc_lengths(path_);
   gate_tags_ = std::move(gate_tags);
   follower_.emplace(guidance_, path_);
+  ++path_version_;
 }
 
 std::optional<double> FlightRuntime::next_gate_arc() const {
@@ -165,6 +175,7 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   std::vector<int> tags(route->points.size(), -1);
   for (std::size_t k = 0; k < route->gate_points.size(); ++k) tags[route->gate_points[k]] = static_cast<int>(next_gate_ + k);
   follow(route->points, std::move(tags));
+  check_astray_ = true;
   gate_refined_ = false;
   return true;
 }
@@ -172,7 +183,9 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
                                const Eigen::Vector3d& exit_direction) {
   const auto t0 = std::chrono::steady_clock::now();
-  LocalPlan plan = local_->plan(model_->state(), goal, known(), settings_.clearance_margin);
+  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
+  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
+  LocalPlan plan = local_->plan(model_->state(), goal, known(), settings_.clearance_margin + 0.5);
   const double ms = elapsed_ms(t0);
   result_.events.push_back({kind, model_->state().time, plan.found, plan.expanded, ms});
   result_.local_time_ms += ms;
@@ -183,10 +196,14 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   result_.local_plans.push_back(std::move(plan));
   if (!usable) return false;
 
-  // The local path, a short run along the goal direction, then the old path beyond the goal.
+  // The local path, a short run along the goal direction (for a gate: through its centre, the approach
+  // ends that run before it), then the old path beyond the goal.
   std::vector<int> tags(points.size(), -1);
-  if (kind == PlanEvent::Kind::local_gate) tags.back() = static_cast<int>(next_gate_);
   const double run = 0.5 * model_->limits().min_turn_radius;
+  if (kind == PlanEvent::Kind::local_gate) {
+    points.push_back(problem_.gates[next_gate_].position);
+    tags.push_back(static_cast<int>(next_gate_));
+  }
   points.push_back(points.back() + exit_direction.normalized() * run);
   tags.push_back(-1);
   for (std::size_t i = 0; i < path_.size(); ++i) {
@@ -199,7 +216,46 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   return true;
 }
 
-std::optional<std::pair<double, double>> FlightRuntime::blocked_ahead() const {
+std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {
+  TrackPrediction& p = prediction_;
+  if (p.path_version != path_version_ || !p.model) {
+    p = {};
+    p.path_version = path_version_;
+    p.first_step = step_index_;
+    p.model = model_->clone();
+    p.follower = *follower_;
+  }
+  const std::size_t flown = std::min(step_index_ - p.first_step, p.points.size());
+  p.points.erase(p.points.begin(), p.points.begin() + static_cast<std::ptrdiff_t>(flown));
+  p.progress.erase(p.progress.begin(), p.progress.begin() + static_cast<std::ptrdiff_t>(flown));
+  p.checked -= std::min(p.checked, flown);
+  p.first_step = step_index_;
+  // As far ahead as the sensor sees; the path past its end is extended straight on.
+  const double dt = settings_.control_step;
+  const auto steps = static_cast<std::size_t>(std::ceil(problem_.sensor_range / model_->limits().speed / dt));
+  while (p.points.size() < steps) {
+    p.model->advance(p.follower->command(p.model->state()), dt);
+    p.points.push_back(p.model->state().position);
+    p.progress.push_back(p.follower->progress());
+  }
+  // Too close: half the margin of the plans (the prediction is exact, the margin is for the map's
+  // resolution). Astray: a turn radius from the path, where the guidance no longer tracks it (an aircraft
+  // that cannot climb as steeply as the lattice route while turning circles below it); a local plan of
+  // the model's own primitives is tried once, else the route is kept. Up to the next gate only: the
+  // approach is refined there, and the path beyond is checked once the gate is passed.
+  const double near = 0.5 * settings_.clearance_margin;
+  const double astray = model_->limits().min_turn_radius;
+  const double gate_arc = next_gate_arc().value_or(path_arc_.back());
+  for (; p.checked < p.points.size() && p.progress[p.checked] <= gate_arc; ++p.checked) {
+    const Eigen::Vector3d& x = p.points[p.checked];
+    const double s = p.progress[p.checked];
+    if (known().clearance(x, near) < near) return Blockage{s, s};
+    if (check_astray_ && (x - follower_->point_at(s)).norm() > astray) return Blockage{s, s, true};
+  }
+  return std::nullopt;
+}
+
+std::optional<FlightRuntime::Blockage> FlightRuntime::blocked_ahead() {
   // Walk the path ahead in pieces of at most kPiece metres, so the blockage is located to that precision
   // however long the path's segments are.
   constexpr double kPiece = 4.0;
@@ -207,16 +263,20 @@ std::optional<std::pair<double, double>> FlightRuntime::blocked_ahead() const {
   const double s0 = follower_->progress();
   const double horizon = s0 + problem_.sensor_range;
   const double end = path_arc_.back();
-  std::optional<std::pair<double, double>> blocked;
+  std::optional<Blockage> blocked;
   for (double s = s0; s < end; s += kPiece) {
     if (!blocked && s > horizon) break;
     const double next = std::min(s + kPiece, end);
     if (!known().segment_free(follower_->point_at(s), follower_->point_at(next), margin)) {
-      if (!blocked) blocked.emplace(s, next);
-      blocked->second = next;
+      if (!blocked) blocked = Blockage{s, next};
+      blocked->last = next;
     } else if (blocked) {
       break;
     }
+  }
+  if (const auto trouble = predicted_trouble(); trouble && (!blocked || trouble->first < blocked->first)) {
+    blocked = trouble;
+    blocked->first = blocked->last = std::max(trouble->first, s0);
   }
   return blocked;
 }
@@ -238,10 +298,11 @@ bool FlightRuntime::handle_blockage() {
       continue;
     }
     ++detours;
+    if (blocked->advisory) check_astray_ = false;
     // The subgoal: free path `subgoal_beyond` past the blockage, or the next gate if that comes first.
     const double end = path_arc_.back();
     const double margin = settings_.clearance_margin;
-    double s = blocked->second + settings_.subgoal_beyond;
+    double s = blocked->last + settings_.subgoal_beyond;
     while (s < end && known().clearance(follower_->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
     LocalGoal goal;
     Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
@@ -257,7 +318,7 @@ bool FlightRuntime::handle_blockage() {
     } else {
       goal.pose = pose_along(follower_->point_at(s), direction);
     }
-    if (plan_local(goal, kind, s, direction)) continue;
+    if (plan_local(goal, kind, s, direction) || blocked->advisory) continue;
     if (replanned || !plan_global(PlanEvent::Kind::global_replan)) break;
     replanned = true;
     detours = 0;
@@ -268,9 +329,11 @@ bool FlightRuntime::handle_blockage() {
 }
 
 LocalGoal FlightRuntime::gate_goal(const Gate& gate) const {
-  // Tight enough that the short run along the normal after it passes the disc well inside and aligned.
+  // Half a turn radius before the gate, on its axis: the straight run from there through the centre
+  // passes the disc well inside and aligned even when the aircraft lags the curve of its approach.
   const double angle = 0.5 * problem_.align_tolerance;
-  return {pose_along(gate.position, gate.normal), 0.4 * gate.radius, angle, angle};
+  const Eigen::Vector3d before = gate.position - 0.5 * model_->limits().min_turn_radius * gate.normal;
+  return {pose_along(before, gate.normal), 0.4 * gate.radius, angle, angle};
 }
 
 void FlightRuntime::refine_gate() {
