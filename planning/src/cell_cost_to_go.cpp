@@ -22,6 +22,9 @@ CellCostToGo::CellCostToGo(const LatticeOccupancy& occupancy, const Eigen::Vecto
     index_delta_[n] = (std::int64_t{d.dz()} * geometry.counts.y() + d.dy()) * geometry.counts.x() + d.dx();
     move_length_[n] = geometry.move_length(d);
   }
+  for (int dz = -1, k = 0; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy, ++k)
+      row_delta_[static_cast<std::size_t>(k)] = (std::int64_t{dz} * geometry.counts.y() + dy) * geometry.counts.x();
   // Settled at once (-0: the sign bit marks it), since +0 means "not reached".
   const std::uint32_t t = geometry.index(target);
   g_[t] = -0.0f;
@@ -38,17 +41,17 @@ void CellCostToGo::BucketQueue::push(const Entry& e) {
   ++size_;
 }
 
-double CellCostToGo::BucketQueue::min_f() {
+const CellCostToGo::Entry& CellCostToGo::BucketQueue::top() {
   assert(size_ > 0);
   while (buckets_[current_].empty()) {
     ++current_;
     std::make_heap(buckets_[current_].begin(), buckets_[current_].end(), Later{});
   }
-  return buckets_[current_].front().f;
+  return buckets_[current_].front();
 }
 
 CellCostToGo::Entry CellCostToGo::BucketQueue::pop() {
-  min_f();  // makes the first non-empty bucket current
+  top();  // makes the first non-empty bucket current
   std::vector<Entry>& bucket = buckets_[current_];
   std::pop_heap(bucket.begin(), bucket.end(), Later{});
   const Entry e = bucket.back();
@@ -75,6 +78,16 @@ float float_below(double x) {
 
 void CellCostToGo::settle_next() const {
   const Entry e = open_.pop();
+  // The next cell to settle is known now: start loading its lines while this one is expanded (each pop
+  // lands on a cold part of the lattice, and these two misses were a third of the time).
+  if (!open_.empty()) {
+    const std::uint32_t next = open_.top().cell;
+    occupancy_->prefetch(next);
+    for (const std::int64_t row : row_delta_) {  // its own and its neighbours' costs, three rows a plane
+      const std::int64_t i = std::int64_t{next} + row;
+      if (i >= 0 && i < static_cast<std::int64_t>(g_.size())) __builtin_prefetch(&g_[static_cast<std::size_t>(i)]);
+    }
+  }
   float& mine = g_[e.cell];
   // With a consistent estimate a cell's cheapest entry pops first, so a settled cell is the only stale case.
   if (std::signbit(mine)) return;

@@ -48,7 +48,7 @@ class CellCostToGo {
     bool empty() const { return size_ == 0; }
     void push(const Entry& e);
     Entry pop();
-    double min_f();
+    const Entry& top();  // the next entry pop() returns
 
    private:
     double width_;
@@ -69,6 +69,7 @@ class CellCostToGo {
   // per neighbour and untouched parts of the lattice cost nothing.
   mutable ZeroedArray<float> g_;
   std::array<std::int64_t, Direction26::kCount> index_delta_{};  // linear index step of each move
+  std::array<std::int64_t, 9> row_delta_{};  // linear index step to the x-rows around a cell
   std::array<double, Direction26::kCount> move_length_{};
   mutable BucketQueue open_;
 

@@ -40,6 +40,9 @@ class LatticeOccupancy {
     return mask;
   }
 
+  // A hint that the cell at this linear index will be asked about soon.
+  void prefetch(std::uint32_t cell_index) const { __builtin_prefetch(&moves_[cell_index]); }
+
   const LatticeGeometry& geometry() const { return geometry_; }
   double margin() const { return margin_; }
   std::uint64_t segment_queries() const { return segment_queries_; }
