@@ -299,32 +299,39 @@ bool FlightRuntime::handle_blockage() {
     }
     ++detours;
     if (blocked->advisory) check_astray_ = false;
-    // The subgoal: free path `subgoal_beyond` past the blockage, or the next gate if that comes first.
-    const double end = path_arc_.back();
-    const double margin = settings_.clearance_margin;
-    double s = blocked->last + settings_.subgoal_beyond;
-    while (s < end && known().clearance(follower_->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
-    LocalGoal goal;
-    Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
-    PlanEvent::Kind kind = PlanEvent::Kind::local_detour;
-    const auto gate_arc = next_gate_arc();
-    if (gate_arc && *gate_arc <= s) {
-      const Gate& gate = problem_.gates[next_gate_];
-      s = *gate_arc;
-      direction = gate.normal;
-      goal = gate_goal(gate);
-      kind = PlanEvent::Kind::local_gate;
-      gate_refined_ = true;
-    } else {
-      goal.pose = pose_along(follower_->point_at(s), direction);
-    }
-    if (plan_local(goal, kind, s, direction) || blocked->advisory) continue;
+    if (plan_detour(*blocked) || blocked->advisory) continue;
     if (replanned || !plan_global(PlanEvent::Kind::global_replan)) break;
     replanned = true;
     detours = 0;
   }
   if (!blocked_ahead()) return true;
   take_emergency("local and global planners failed to get past a blockage");
+  return false;
+}
+
+bool FlightRuntime::plan_detour(const Blockage& blocked) {
+  // The subgoal: free path `subgoal_beyond` past the blockage, or the next gate if that comes first. If no
+  // plan reaches it, a second one `subgoal_beyond` further: a subgoal on a steep stretch of the lattice
+  // route (45 degree climbs with corners) can lie just beyond what the aircraft can climb in that distance
+  // (the F-16 from a level start needs some 9000 expansions for one 40 m up a 45 degree climb, 100 for
+  // one 10 m further), and keeping the route instead leaves it circling below the climb.
+  const double end = path_arc_.back();
+  const double margin = settings_.clearance_margin;
+  double s = blocked.last;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    s += settings_.subgoal_beyond;
+    while (s < end && known().clearance(follower_->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
+    const auto gate_arc = next_gate_arc();
+    if (gate_arc && *gate_arc <= s) {
+      const Gate& gate = problem_.gates[next_gate_];
+      gate_refined_ = true;
+      return plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);
+    }
+    const Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
+    LocalGoal goal;
+    goal.pose = pose_along(follower_->point_at(s), direction);
+    if (plan_local(goal, PlanEvent::Kind::local_detour, s, direction)) return true;
+  }
   return false;
 }
 

@@ -114,6 +114,8 @@ class FlightRuntime {
   std::optional<Blockage> blocked_ahead();
   std::optional<Blockage> predicted_trouble();
   bool handle_blockage();
+  // One local plan past the blockage (a second, further subgoal if the first is not reached); true if one is followed.
+  bool plan_detour(const Blockage& blocked);
   LocalGoal gate_goal(const Gate& gate) const;
   void refine_gate();
   void take_emergency(const std::string& reason);
