@@ -156,6 +156,36 @@ TEST(RuntimeFlight, LocalFailureFallsBackToAGlobalReplan) {
   EXPECT_GT(c.min_obstacle_distance, 0.0);
 }
 
+// Regression (F-16, generated seed 5): a detour subgoal the local planner cannot reach is tried once more
+// `subgoal_beyond` further along the path before the global planner is asked.
+TEST(RuntimeFlight, AnUnreachedDetourSubgoalIsTriedOnceMoreFurtherOn) {
+  ShapeWorld world;
+  world.spheres.push_back({{150, 0, 50}, 12, false});
+  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  const PointMassModel model(kLimits);
+  test::LegRoutePlanner global(kLimits);
+  test::PrimitivePlanner primitives(model);
+  test::EveryOtherFailsPlanner local(primitives);
+  FlightRuntime runtime(model, global, local);
+  auto problem = problem_for(world, gates);
+  runtime.reset(problem);
+  ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
+  const RuntimeResult& r = runtime.result();
+  EXPECT_EQ(global.calls, 1);
+  ASSERT_GE(local.goals.size(), 2u);
+  ASSERT_GE(r.events.size(), 3u);
+  EXPECT_EQ(r.events[1].kind, PlanEvent::Kind::local_detour);
+  EXPECT_FALSE(r.events[1].success);
+  EXPECT_EQ(r.events[2].kind, PlanEvent::Kind::local_detour);
+  EXPECT_TRUE(r.events[2].success);
+  // Along the straight leg: the second subgoal lies subgoal_beyond (40 m) past the first.
+  EXPECT_NEAR(local.goals[1].pose.position.x() - local.goals[0].pose.position.x(), 40.0, 2.0);
+  const FlightCheck c = check_flight(r, gates, problem.align_tolerance, world);
+  EXPECT_EQ(c.gates_in_order.size(), 1u);
+  EXPECT_GT(c.min_obstacle_distance, 0.0);
+  EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
+}
+
 // Regression (ten-gates course): detours that each succeed but never clear the path used to end in the
 // emergency plan after eight rounds without ever asking the global planner.
 TEST(RuntimeFlight, DetoursThatNeverClearTheBlockageFallBackToAGlobalReplan) {

@@ -213,6 +213,21 @@ class FailingLocalPlanner final : public runtime::LocalPathPlanner {
   }
 };
 
+// Fails every other call (the first, third, ...) and hands the rest to `inner`; records every goal.
+class EveryOtherFailsPlanner final : public runtime::LocalPathPlanner {
+ public:
+  explicit EveryOtherFailsPlanner(runtime::LocalPathPlanner& inner) : inner_(&inner) {}
+  std::vector<LocalGoal> goals;
+  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) override {
+    goals.push_back(goal);
+    if (goals.size() % 2 == 1) return {};
+    return inner_->plan(from, goal, known, margin);
+  }
+
+ private:
+  runtime::LocalPathPlanner* inner_;
+};
+
 // "Succeeds" with a stub 2 m ahead of the aircraft, which never gets the path past a blockage.
 class NoProgressLocalPlanner final : public runtime::LocalPathPlanner {
  public:
