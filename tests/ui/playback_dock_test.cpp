@@ -6,6 +6,8 @@
 
 #include <QTimer>
 
+#include "playback_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,14 +20,7 @@ namespace {
 using planning::runtime::FlightStatus;
 using planning::runtime::PlanEvent;
 
-scene::Course straight_course() {
-  scene::Course c;
-  c.name = "playback";
-  c.world = {{0, 0, 0}, {600, 240, 120}};
-  c.start = {{40, 120, 60}, 0, 0};
-  c.gates = {{"G1", {540, 120, 60}, 0, 0, 10}};
-  return c;
-}
+using testing::straight_course;
 
 struct View {
   QApplication& app = test::app();

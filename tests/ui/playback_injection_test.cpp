@@ -2,6 +2,8 @@
 #include "slalom/ui/flight_session.hpp"
 #include "slalom/ui/flight_worker.hpp"
 
+#include "playback_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,15 +16,7 @@ namespace {
 using planning::runtime::FlightStatus;
 using planning::runtime::PlanEvent;
 
-// Straight east to one gate over an empty world: the first plan flies through the middle of it.
-scene::Course straight_course() {
-  scene::Course c;
-  c.name = "inject";
-  c.world = {{0, 0, 0}, {600, 240, 120}};
-  c.start = {{40, 120, 60}, 0, 0};
-  c.gates = {{"G1", {540, 120, 60}, 0, 0, 10}};
-  return c;
-}
+using testing::straight_course;
 
 double min_distance(const std::vector<planning::runtime::TrajectorySample>& trajectory, const InjectedShape& shape,
                     double after_t) {
