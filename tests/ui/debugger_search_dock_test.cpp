@@ -80,13 +80,14 @@ TEST(DebuggerSearchDock, CompareFillsTableOne) {
   dock.debugger.set_course(small_course(), {});
   dock.debugger.compare();
   QTableWidget* table = dock.debugger.table();
-  ASSERT_EQ(table->rowCount(), 3);
+  ASSERT_EQ(table->rowCount(), 4);
   EXPECT_EQ(table->item(0, 0)->text(), "euclidean");
   EXPECT_EQ(table->item(2, 0)->text(), "precomputed-admissible");
+  EXPECT_EQ(table->item(3, 0)->text(), "obstacle-aware");
   // The chart shows the same rows: expanded and revisited bars, time as a line.
   const auto& rows = dock.debugger.chart()->rows();
-  ASSERT_EQ(rows.size(), 3u);
-  for (int i = 0; i < 3; ++i) {
+  ASSERT_EQ(rows.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(rows[static_cast<std::size_t>(i)].heuristic, table->item(i, 0)->text());
     EXPECT_EQ(QString::number(rows[static_cast<std::size_t>(i)].expanded), table->item(i, 1)->text());
   }
@@ -95,11 +96,12 @@ TEST(DebuggerSearchDock, CompareFillsTableOne) {
   const auto* bars = qobject_cast<QBarSeries*>(series[0]);
   ASSERT_TRUE(bars);
   ASSERT_EQ(bars->barSets().size(), 2);
-  EXPECT_EQ(bars->barSets()[0]->count(), 3);
+  EXPECT_EQ(bars->barSets()[0]->count(), 4);
   EXPECT_DOUBLE_EQ(bars->barSets()[0]->at(0), static_cast<double>(rows[0].expanded));
   // The admissible heuristics find the same (optimal) cost.
   EXPECT_EQ(table->item(0, 4)->text(), table->item(2, 4)->text());
-  for (int r = 0; r < 3; ++r) EXPECT_GT(table->item(r, 1)->text().toLongLong(), 0) << r;
+  EXPECT_EQ(table->item(0, 4)->text(), table->item(3, 4)->text());
+  for (int r = 0; r < 4; ++r) EXPECT_GT(table->item(r, 1)->text().toLongLong(), 0) << r;
 }
 
 }  // namespace

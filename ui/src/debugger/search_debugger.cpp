@@ -26,7 +26,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr GlobalHeuristicKind kHeuristics[] = {GlobalHeuristicKind::euclidean, GlobalHeuristicKind::precomputed,
-                                                GlobalHeuristicKind::precomputed_admissible};
+                                                GlobalHeuristicKind::precomputed_admissible,
+                                                GlobalHeuristicKind::obstacle_aware};
 constexpr TraceColourBy kColours[] = {TraceColourBy::f, TraceColourBy::g, TraceColourBy::h};
 
 QString status_name(planning::SearchStatus s) {
