@@ -74,6 +74,15 @@ RuntimeProblem problem_for(ShapeWorld& world, std::vector<Gate> gates) {
   return p;
 }
 
+// The course of the detour and fallback tests: one gate 300 m east, level, and an unknown 12 m sphere
+// halfway along the straight leg to it.
+ShapeWorld sphere_on_the_leg() {
+  ShapeWorld world;
+  world.spheres.push_back({{150, 0, 50}, 12, false});
+  return world;
+}
+std::vector<Gate> one_gate_east() { return {{{300, 0, 50}, direction(0), 8}}; }
+
 TEST(RuntimeFlight, PassesGatesInOrderInsideAndAligned) {
   ShapeWorld world;
   world.boxes.push_back({{250, -100, 0}, {330, -10, 120}});  // beside the way, known
@@ -110,9 +119,8 @@ TEST(RuntimeFlight, PassesGatesInOrderInsideAndAligned) {
 }
 
 TEST(RuntimeFlight, UnknownSphereOnThePathCausesALocalDetourAroundIt) {
-  ShapeWorld world;
-  world.spheres.push_back({{150, 0, 50}, 12, false});
-  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  ShapeWorld world = sphere_on_the_leg();
+  const std::vector<Gate> gates = one_gate_east();
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::PrimitivePlanner local(model);
@@ -134,9 +142,8 @@ TEST(RuntimeFlight, UnknownSphereOnThePathCausesALocalDetourAroundIt) {
 }
 
 TEST(RuntimeFlight, LocalFailureFallsBackToAGlobalReplan) {
-  ShapeWorld world;
-  world.spheres.push_back({{150, 0, 50}, 12, false});
-  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  ShapeWorld world = sphere_on_the_leg();
+  const std::vector<Gate> gates = one_gate_east();
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::FailingLocalPlanner local;
@@ -159,9 +166,8 @@ TEST(RuntimeFlight, LocalFailureFallsBackToAGlobalReplan) {
 // Regression (F-16, generated seed 5): a detour subgoal the local planner cannot reach is tried once more
 // `subgoal_beyond` further along the path before the global planner is asked.
 TEST(RuntimeFlight, AnUnreachedDetourSubgoalIsTriedOnceMoreFurtherOn) {
-  ShapeWorld world;
-  world.spheres.push_back({{150, 0, 50}, 12, false});
-  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  ShapeWorld world = sphere_on_the_leg();
+  const std::vector<Gate> gates = one_gate_east();
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::PrimitivePlanner primitives(model);
@@ -189,9 +195,8 @@ TEST(RuntimeFlight, AnUnreachedDetourSubgoalIsTriedOnceMoreFurtherOn) {
 // Regression (ten-gates course): detours that each succeed but never clear the path used to end in the
 // emergency plan after eight rounds without ever asking the global planner.
 TEST(RuntimeFlight, DetoursThatNeverClearTheBlockageFallBackToAGlobalReplan) {
-  ShapeWorld world;
-  world.spheres.push_back({{150, 0, 50}, 12, false});
-  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  ShapeWorld world = sphere_on_the_leg();
+  const std::vector<Gate> gates = one_gate_east();
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::NoProgressLocalPlanner local;
@@ -211,10 +216,9 @@ TEST(RuntimeFlight, DetoursThatNeverClearTheBlockageFallBackToAGlobalReplan) {
 }
 
 TEST(RuntimeFlight, BothPlannersFailingHandsOverToACollisionFreeLoiter) {
-  ShapeWorld world;
-  world.spheres.push_back({{150, 0, 50}, 12, false});
+  ShapeWorld world = sphere_on_the_leg();
   world.boxes.push_back({{60, -200, 0}, {300, -15, 150}});  // a wall on the right: the loiter must go left
-  const std::vector<Gate> gates{{{300, 0, 50}, direction(0), 8}};
+  const std::vector<Gate> gates = one_gate_east();
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   global.fail_after = 1;
@@ -246,13 +250,12 @@ TEST(RuntimeFlight, BothPlannersFailingHandsOverToACollisionFreeLoiter) {
 
 TEST(RuntimeFlight, IsDeterministic) {
   const auto fly = [] {
-    ShapeWorld world;
-    world.spheres.push_back({{150, 0, 50}, 12, false});
+    ShapeWorld world = sphere_on_the_leg();
     const PointMassModel model(kLimits);
     test::LegRoutePlanner global(kLimits);
     test::PrimitivePlanner local(model);
     FlightRuntime runtime(model, global, local);
-    runtime.reset(problem_for(world, {{{300, 0, 50}, direction(0), 8}}));
+    runtime.reset(problem_for(world, one_gate_east()));
     runtime.run();
     return runtime.result().trajectory;
   };
