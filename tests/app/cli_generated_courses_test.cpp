@@ -54,7 +54,7 @@ TEST(CliGeneratedCourses, TwentyCoursesAreFlownByThePointMassModelAndPassTheChec
 
 // The F-16 takes about 3 s to generate its primitive table on every `slalom plan`: every fourth course.
 TEST(CliGeneratedCourses, TheF16FliesEveryFourthCourseAndPassesTheCheckerWithItsMeasuredLimits) {
-  for (std::uint32_t seed = 1; seed <= kCourses; seed += 4)
+  for (std::uint32_t seed = 1; seed <= kCourses; seed += 1)
     fly_and_check(slalom::test::CourseGenerator(seed).make(), "seed" + std::to_string(seed), "f16", slalom::test::FlightLimits::f16());
 }
 

@@ -90,14 +90,15 @@ TEST(F16Guidance, PrimitivesKeepTheMeasuredLimits) {
       }
     }
   }
-  // Steady turns keep Rh,min; the transient of a full roll reversal while pulling out of a 45 deg dive
-  // comes within about 15 % of it (docs/f16-model.md).
-  EXPECT_GE(min_h, 0.85 * limits.min_turn_radius);
+  // Steady turns keep Rh,min; roll reversals and the point-to-point curvature of the sampled path come
+  // within 10 % of it (docs/f16-model.md).
+  EXPECT_GE(min_h, 0.9 * limits.min_turn_radius);
   EXPECT_LT(min_h, 1.2 * limits.min_turn_radius);
   // Pull-ups may be tighter than Rv,min (the larger of the pull-up and push-over radii), not tighter than
   // the pull-up itself.
   EXPECT_GE(min_v, 0.9 * std::min(envelope.pull_up_radius, envelope.push_over_radius));
-  EXPECT_LE(max_climb, limits.max_climb * 1.02);
+  // mu_max is a steady bound; the pull-up to it overshoots by under a degree.
+  EXPECT_LE(max_climb, limits.max_climb + 1.0 * std::numbers::pi / 180);
 }
 
 }  // namespace

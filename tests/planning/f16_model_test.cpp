@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -102,6 +103,29 @@ TEST(F16Envelope, VerticalRadiiFollowFromTheLoadFactorLimits) {
   EXPECT_LT(e.push_over_radius, 1.1 * radius(limits.min_load_factor, 30.0 * kDeg));
 }
 
+// Below about 12 deg of descent idle thrust and drag no longer balance gravity at 2 m/s (the book's aircraft
+// has no speed brake): the steepest steady descent is the last whole degree that trims with throttle left.
+TEST(F16Envelope, SteepestDescentIsTheLastOneTheSpeedLoopCanHold) {
+  const F16Envelope& e = envelope();
+  EXPECT_NEAR(e.steepest_descent, 10.0 * kDeg, 1e-12);
+  F16Flight flight;
+  flight.reset(level());
+  flight.advance({0.0, -e.steepest_descent, 2.0}, 60.0);
+  EXPECT_NEAR(flight.state().pitch, -e.steepest_descent, 0.1 * kDeg);
+  EXPECT_NEAR(flight.state().speed, 2.0, 0.01);
+  EXPECT_GT(flight.controls().throttle, 0.0);
+  // Twice as steep, it gathers speed until the overspeed protection levels it off.
+  F16Flight steep;
+  steep.reset(level());
+  double fastest = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    steep.advance({0.0, -2.0 * e.steepest_descent, 2.0}, 0.1);
+    fastest = std::max(fastest, steep.state().speed);
+  }
+  EXPECT_GT(fastest, 2.06);
+  EXPECT_LT(steep.controls().throttle, 1e-9);
+}
+
 TEST(F16AircraftModel, LimitsComeFromTheMeasurement) {
   const F16AircraftModel model;
   const AircraftLimits limits = model.limits();
@@ -109,7 +133,7 @@ TEST(F16AircraftModel, LimitsComeFromTheMeasurement) {
   EXPECT_DOUBLE_EQ(limits.speed, 2.0);
   EXPECT_DOUBLE_EQ(limits.min_turn_radius, e.turn_radius);
   EXPECT_DOUBLE_EQ(limits.min_vertical_turn_radius, std::max(e.pull_up_radius, e.push_over_radius));
-  EXPECT_DOUBLE_EQ(limits.max_climb, std::numbers::pi / 4);
+  EXPECT_DOUBLE_EQ(limits.max_climb, e.steepest_descent);
   // In the planner's (real-gravity) roll convention the 65 deg bank limit is the bank of the minimum-radius
   // turn: the guidance's max_bank(limits, 0) (docs/f16-model.md).
   EXPECT_DOUBLE_EQ(model.max_roll(), std::atan(std::tan(65.0 * kDeg) * 0.01));

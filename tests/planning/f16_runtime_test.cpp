@@ -63,10 +63,10 @@ TEST(F16Runtime, FliesTheGateCourseWithADetourAroundAnUnknownSphere) {
                                                            test::horizontal(b)));
   }
   EXPECT_GT(min_clearance, 0.0);
-  EXPECT_GE(min_radius, 0.85 * limits.min_turn_radius);
+  EXPECT_GE(min_radius, 0.95 * limits.min_turn_radius);
   EXPECT_LE(max_climb, limits.max_climb + 1e-6);
-  EXPECT_GT(min_speed, 0.9 * limits.speed);
-  EXPECT_LT(max_speed, 1.1 * limits.speed);
+  EXPECT_GT(min_speed, 0.97 * limits.speed);
+  EXPECT_LT(max_speed, 1.03 * limits.speed);
 }
 
 }  // namespace

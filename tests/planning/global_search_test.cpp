@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <queue>
 #include <random>
 
@@ -27,12 +28,14 @@ struct Scenario {
   GlobalQuery query;
 };
 
-Scenario random_scenario(std::mt19937& rng, VerticalPolicy policy) {
+// `layers`: the range of the lattice's height in cells.
+Scenario random_scenario(std::mt19937& rng, VerticalPolicy policy, const AircraftLimits& limits = {},
+                         std::pair<int, int> layers = {4, 6}) {
   Scenario s;
   s.policy = policy;
-  const Eigen::Vector3d cell = lattice_cell_size(AircraftLimits{}, policy);
+  const Eigen::Vector3d cell = lattice_cell_size(limits, policy);
   std::uniform_int_distribution<int> size(6, 9);
-  const Eigen::Vector3i counts(size(rng), size(rng), std::uniform_int_distribution<int>(4, 6)(rng));
+  const Eigen::Vector3i counts(size(rng), size(rng), std::uniform_int_distribution<int>(layers.first, layers.second)(rng));
   const Eigen::Vector3d world_max = counts.cast<double>().cwiseProduct(cell);
   s.geometry = LatticeGeometry::fit(Eigen::Vector3d::Zero(), world_max, cell);
   s.world = std::make_unique<BoxWorld>(Eigen::Vector3d::Zero(), world_max,
@@ -120,32 +123,40 @@ double path_cost(const Scenario& s, const std::vector<GlobalState>& path) {
   return c;
 }
 
-TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
-  std::mt19937 rng(2024);
+struct RandomWorldTotals {
   int found = 0, unreachable = 0, runs = 0;
   std::uint64_t expanded_euclid = 0, expanded_table = 0, expanded_obstacle = 0;
+};
+
+// Every heuristic on random worlds of an aircraft against plain Dijkstra: the admissible ones find its
+// optimal cost, the paper's a valid path no cheaper.
+RandomWorldTotals match_dijkstra_on_random_worlds(std::uint32_t seed, const AircraftLimits& limits,
+                                                  std::pair<int, int> layers, int worlds_per_policy) {
+  std::mt19937 rng(seed);
+  RandomWorldTotals t;
   for (const VerticalPolicy policy : {VerticalPolicy::successive, VerticalPolicy::alternating, VerticalPolicy::looping}) {
-    const Eigen::Vector3d cell = lattice_cell_size(AircraftLimits{}, policy);
+    const Eigen::Vector3d cell = lattice_cell_size(limits, policy);
     const auto table = std::make_shared<const CostToGoTable>(5, policy, cell);
     const GlobalHeuristic euclid(GlobalHeuristicKind::euclidean, cell, nullptr);
     const GlobalHeuristic admissible(GlobalHeuristicKind::precomputed_admissible, cell, table);
     const GlobalHeuristic paper(GlobalHeuristicKind::precomputed, cell, table);
     const GlobalHeuristic obstacle(GlobalHeuristicKind::obstacle_aware, cell, table);
-    const int worlds = policy == VerticalPolicy::successive ? 120 : 50;
+    const int worlds = policy == VerticalPolicy::successive ? 2 * worlds_per_policy : worlds_per_policy;
     for (int w = 0; w < worlds; ++w) {
-      const Scenario s = random_scenario(rng, policy);
+      const Scenario s = random_scenario(rng, policy, limits, layers);
       const double truth = dijkstra_cost(s);
-      ++runs;
+      ++t.runs;
       for (const GlobalHeuristic* h : {&euclid, &admissible, &paper, &obstacle}) {
         const GlobalProblem problem(*s.occupancy, *s.successors, *h, s.query);
         GlobalSearch search;
         search.reset(problem);
         const SearchStatus status = search.run();
         if (std::isinf(truth)) {
-          ASSERT_EQ(status, SearchStatus::unreachable);
+          EXPECT_EQ(status, SearchStatus::unreachable);
           continue;
         }
-        ASSERT_EQ(status, SearchStatus::found);
+        EXPECT_EQ(status, SearchStatus::found);
+        if (status != SearchStatus::found) return t;
         const auto path = search.path_states();
         expect_valid_path(s, path);
         EXPECT_NEAR(path_cost(s, path), search.node(search.goal_node()).g, 1e-6);
@@ -154,18 +165,86 @@ TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
         } else {
           EXPECT_NEAR(path_cost(s, path), truth, 1e-6) << to_string(h->kind()) << " world " << w;
         }
-        if (h == &euclid) expanded_euclid += search.stats().expanded;
-        if (h == &admissible) expanded_table += search.stats().expanded;
-        if (h == &obstacle) expanded_obstacle += search.stats().expanded;
+        if (h == &euclid) t.expanded_euclid += search.stats().expanded;
+        if (h == &admissible) t.expanded_table += search.stats().expanded;
+        if (h == &obstacle) t.expanded_obstacle += search.stats().expanded;
       }
-      std::isinf(truth) ? ++unreachable : ++found;
+      std::isinf(truth) ? ++t.unreachable : ++t.found;
     }
   }
-  EXPECT_GE(runs, 200);
-  EXPECT_GT(found, 100);
-  EXPECT_GT(unreachable, 0);
-  EXPECT_LT(expanded_table, expanded_euclid);  // the table informs the search
-  EXPECT_LT(expanded_obstacle, expanded_table);  // and seeing the obstacles more so
+  return t;
+}
+
+TEST(GlobalSearch, AStarMatchesDijkstraOnRandomWorlds) {
+  const RandomWorldTotals t = match_dijkstra_on_random_worlds(2024, AircraftLimits{}, {4, 6}, 50);
+  EXPECT_GE(t.runs, 200);
+  EXPECT_GT(t.found, 100);
+  EXPECT_GT(t.unreachable, 0);
+  EXPECT_LT(t.expanded_table, t.expanded_euclid);  // the table informs the search
+  EXPECT_LT(t.expanded_obstacle, t.expanded_table);  // and seeing the obstacles more so
+}
+
+// The F-16's mu_max of 10 degrees: layers a sixth of a cell's width, so legs many layers high leave the
+// table's region vertically and the climb bound decides (global_heuristic.hpp).
+TEST(GlobalSearch, AStarMatchesDijkstraWithAShallowClimbLimit) {
+  AircraftLimits shallow;
+  shallow.max_climb = 10.0 * std::numbers::pi / 180.0;
+  const RandomWorldTotals t = match_dijkstra_on_random_worlds(2026, shallow, {8, 16}, 20);
+  EXPECT_GE(t.runs, 80);
+  EXPECT_GT(t.found, 40);
+  EXPECT_LT(t.expanded_table, t.expanded_euclid);
+}
+
+// Outside the region a steep leg costs at least one diagonal climb per layer, far more than the table's
+// shell bound or the lattice metric see; inside it the table is exact and nothing is raised.
+TEST(GlobalHeuristic, SteepLegsAreRaisedToTheClimbBoundOutsideTheRegionOnly) {
+  AircraftLimits shallow;
+  shallow.max_climb = 10.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d cell = lattice_cell_size(shallow, VerticalPolicy::successive);
+  const auto table = std::make_shared<const CostToGoTable>(5, VerticalPolicy::successive, cell);
+  const Direction26 east(1, 0, 0);
+  const Eigen::Vector3i steep(3, 0, 20);
+  const double climb = 20 * std::hypot(cell.x(), cell.z());
+  for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::precomputed, GlobalHeuristicKind::precomputed_admissible,
+                                         GlobalHeuristicKind::obstacle_aware}) {
+    const GlobalHeuristic h(kind, cell, table);
+    EXPECT_DOUBLE_EQ(h.leg({0, 0, 0}, east, steep, east), climb) << to_string(kind);
+    EXPECT_GT(climb, 1.5 * table->admissible_estimate(east, steep, east));
+    const Eigen::Vector3i near(2, 1, 2);
+    EXPECT_DOUBLE_EQ(h.leg({0, 0, 0}, east, near, east), table->cost(east, near, east)) << to_string(kind);
+  }
+  // Looping has vertical moves: no climb bound.
+  EXPECT_DOUBLE_EQ(climb_metres(20, lattice_cell_size(shallow, VerticalPolicy::looping), VerticalPolicy::looping), 0.0);
+}
+
+// A table of a larger region is the exact free-lattice cost: no estimate over the smallest table (whose
+// region steep legs leave at once, so the climb bound decides them) exceeds it, and where a leg climbs
+// straight up a diagonal the bound is exact.
+TEST(GlobalHeuristic, StaysBelowTheExactFreeLatticeCostWithAShallowClimbLimit) {
+  AircraftLimits shallow;
+  shallow.max_climb = 10.0 * std::numbers::pi / 180.0;
+  for (const VerticalPolicy policy : {VerticalPolicy::successive, VerticalPolicy::alternating}) {
+    const Eigen::Vector3d cell = lattice_cell_size(shallow, policy);
+    const auto small = std::make_shared<const CostToGoTable>(3, policy, cell);
+    const CostToGoTable exact(13, policy, cell);
+    const Direction26 east(1, 0, 0), north_up(0, 1, 1), east_down(1, 0, -1);
+    double tightest = 0.0;
+    for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::precomputed_admissible, GlobalHeuristicKind::obstacle_aware}) {
+      const GlobalHeuristic h(kind, cell, small);
+      for (int x = -4; x <= 6; ++x)
+        for (int z = -6; z <= 6; ++z)
+          for (const Direction26 parent : {east, north_up, east_down})
+            for (const Direction26 arrival : {east, north_up, east_down}) {
+              const Eigen::Vector3i offset(x, x / 3, z);
+              const double truth = exact.cost(parent, offset, arrival);
+              if (std::isinf(truth)) continue;
+              const double estimate = h.leg({0, 0, 0}, parent, offset, arrival);
+              ASSERT_LE(estimate, truth + 1e-9) << to_string(policy) << " " << to_string(kind) << " " << offset.transpose();
+              tightest = std::max(tightest, estimate / truth);
+            }
+    }
+    EXPECT_GT(tightest, 0.999) << to_string(policy);  // somewhere the bound is exact
+  }
 }
 
 // A fixed course: 30 x 30 x 10 cells, two walls, three gates.

@@ -69,13 +69,14 @@ class ShapeWorld final : public runtime::SensedWorld, public SpaceQuery {
 // waypoint at its middle, the nearest of +-10, +-20 ... +-60 m sideways or up that frees it.
 class LegRoutePlanner final : public runtime::GlobalRoutePlanner {
  public:
-  explicit LegRoutePlanner(const AircraftLimits& limits, double margin = 2.0) : limits_(limits), margin_(margin) {}
+  explicit LegRoutePlanner(const AircraftLimits& limits) : limits_(limits) {}
   int calls = 0;
   int fail_after = 1 << 30;  // calls beyond this many fail (scripted failure)
 
   std::optional<runtime::GlobalRoute> plan(const AircraftState& from, std::span<const runtime::Gate> gates,
-                                           const SpaceQuery& known) override {
+                                           const SpaceQuery& known, double margin) override {
     if (++calls > fail_after) return std::nullopt;
+    margin_ = margin;
     runtime::GlobalRoute route;
     route.points.push_back(from.position);
     const double rh = limits_.min_turn_radius;
@@ -113,7 +114,7 @@ class LegRoutePlanner final : public runtime::GlobalRoutePlanner {
   }
 
   AircraftLimits limits_;
-  double margin_;
+  double margin_ = 0.0;
 };
 
 // Weighted A* (f = g + 2 h) over the primitive table: h = distance to a point behind the goal along its

@@ -48,18 +48,13 @@ struct FlightLimits {
   double max_climb_deg;    // mu_max
   double speed_tolerance = 0.03;   // relative, per sample interval
   double radius_tolerance = 0.05;  // relative
-  double climb_tolerance = 0.02;   // relative
+  double climb_tolerance_deg = 1.0;
 
   // The course's own aircraft block (the point-mass model flies exactly these).
   static FlightLimits of(const scene::AircraftSpec& a) { return {a.speed, a.min_turn_radius, a.max_climb_deg}; }
-  // The 1/100 F-16's measured limits (docs/f16-model.md, "Measured envelope and limits": Rh,min 19.0 m,
-  // mu_max 45 deg at 2 m/s), with what the model cannot hold (measured on the generated and shipped
-  // courses, 2026-12-13): its airspeed comes from a throttle loop, not exactly: it dips about 13 % in
-  // pull-ups (engine lag) and gains up to 32 % in dives (idle thrust and no speed brake: dives steeper
-  // than about 12 degrees cannot be trimmed at 2 m/s; the autopilot's overspeed protection levels off);
-  // roll reversals while pulling out of a dive tighten the plan-view turn to about 0.82 Rh,min for a few
-  // seconds.
-  static FlightLimits f16() { return {2.0, 19.0, 45.0, 0.35, 0.20}; }
+  // The 1/100 F-16's measured limits (docs/f16-model.md, "Measured envelope and limits": Rh,min 19.0 m and
+  // mu_max 10 deg, its steepest steady descent, at 2 m/s), at the same tolerances as the point-mass model.
+  static FlightLimits f16() { return {2.0, 19.0, 10.0}; }
 };
 
 struct FlightCheck {
@@ -90,7 +85,7 @@ inline FlightCheck check_flight(const scene::Course& course, const std::vector<T
     if (std::abs(speed - limits.speed) > limits.speed_tolerance * limits.speed)
       fail("speed " + std::to_string(speed) + " at t=" + std::to_string(s0.t));
     const double climb = std::atan2(std::abs(d.z()), d.head<2>().norm());
-    if (climb > limits.max_climb_deg * kDeg * (1 + limits.climb_tolerance))
+    if (climb > (limits.max_climb_deg + limits.climb_tolerance_deg) * kDeg)
       fail("climb " + std::to_string(climb / kDeg) + " deg at t=" + std::to_string(s0.t));
     // Interpolated points between samples too (0.25 m apart at 2 m/s).
     for (int k = 0; k <= 4; ++k) {

@@ -20,11 +20,21 @@ constexpr double kSideslipIntegral = 115.0;     // rudder deg per rad s of sides
 constexpr double kYawDamping = 20.0;            // rudder deg per rad/s of yaw-rate error
 constexpr double kSpeedProportional = 0.005;    // throttle per ft/s
 constexpr double kSpeedIntegral = 0.002;        // throttle per ft
+// Throttle feed-forward from the trim throttle at 2 m/s (656 ft/s, sea level): the climb's share of the
+// thrust, W sin(gamma), is 0.2 throttle per 10 degrees of flight-path angle; the induced drag of a banked
+// turn grows with n^2, +0.06 at the 65-degree bank limit (2.37 g). Without it the PI loop lets the speed
+// sag by several per cent at each pull-up into a climbing turn, and a slower aircraft turns tighter.
+constexpr double kThrottlePerSinGamma = 1.16;
+constexpr double kThrottlePerLoadSquared = 0.0128;
 
 constexpr double kElevatorLimit = 25.0, kAileronLimit = 21.5, kRudderLimit = 30.0;
 
 double flight_path_angle(const StateVector& x) {
   return std::asin(std::clamp(navigation_velocity(x).z() / x[kVt], -1.0, 1.0));
+}
+
+double throttle_feed_forward(double gamma, double load_factor) {
+  return kThrottlePerSinGamma * std::sin(gamma) + kThrottlePerLoadSquared * (load_factor * load_factor - 1.0);
 }
 
 // Integrate unless the output is saturated and the error would push it further (anti-windup).
@@ -51,7 +61,7 @@ void Autopilot::reset(const StateVector& trimmed, const Controls& trim_controls,
   aileron_trim_deg_ = trim_controls.aileron_deg - kRollProportional * trimmed[kP];
   rudder_integral_deg_ = trim_controls.rudder_deg + kSideslipProportional * trimmed[kBeta] -
                          kYawDamping * (trimmed[kR] - coordinated_yaw_rate(trimmed));
-  throttle_integral_ = trim_controls.throttle;
+  throttle_integral_ = trim_controls.throttle - throttle_feed_forward(flight_path_angle(trimmed), trim_load_factor);
 }
 
 Controls Autopilot::update(const StateVector& x, double normal_load_factor, const AutopilotCommand& command,
@@ -100,9 +110,11 @@ Controls Autopilot::update(const StateVector& x, double normal_load_factor, cons
 
   // Airspeed -> throttle.
   const double speed_error = command.vt_fps - vt;
-  u.throttle = std::clamp(throttle_integral_ + kSpeedProportional * speed_error, 0.0, 1.0);
+  const double feed_forward = throttle_feed_forward(gamma, load_reference_);
+  u.throttle = std::clamp(throttle_integral_ + feed_forward + kSpeedProportional * speed_error, 0.0, 1.0);
   if (!((u.throttle >= 1.0 && speed_error > 0.0) || (u.throttle <= 0.0 && speed_error < 0.0))) {
-    throttle_integral_ = std::clamp(throttle_integral_ + kSpeedIntegral * speed_error * dt, 0.0, 1.0);
+    throttle_integral_ =
+        std::clamp(throttle_integral_ + kSpeedIntegral * speed_error * dt, -feed_forward, 1.0 - feed_forward);
   }
   return u;
 }

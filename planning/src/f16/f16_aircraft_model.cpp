@@ -1,5 +1,7 @@
 #include "slalom/planning/f16/f16_aircraft_model.hpp"
 
+#include "slalom/planning/f16/trim.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -8,6 +10,9 @@ namespace {
 
 constexpr double kSamplePeriod = 0.05;  // s
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMetresPerFoot = 0.3048;
+// The throttle a steady descent must leave the speed loop to cut (about 2 degrees of flight-path angle).
+constexpr double kDescentThrottleMargin = 0.04;
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -53,6 +58,23 @@ double measure_vertical(F16Flight flight, double speed, double direction) {
   return left > entered ? arc / (left - entered) : 0.0;
 }
 
+// The steepest descent held at `speed`, in whole degrees: the last flight-path angle whose trim converges
+// with at least kDescentThrottleMargin of throttle. Steeper, idle thrust cannot hold the speed.
+double steepest_steady_descent(const F16ModelConfig& config, double speed) {
+  TrimCondition condition;
+  condition.vt_fps = speed / (config.length_scale * kMetresPerFoot);
+  condition.altitude_ft = config.air_data_altitude_ft;
+  condition.parameters = {config.xcg, config.air_data_altitude_ft};
+  double steepest = 0.0;
+  for (double deg = 1.0; deg * kDegToRad <= config.autopilot.max_climb + 1e-12; deg += 1.0) {
+    condition.gamma = -deg * kDegToRad;
+    const TrimResult r = trim(condition);
+    if (!r.converged || r.controls.throttle < kDescentThrottleMargin) break;
+    steepest = deg * kDegToRad;
+  }
+  return steepest;
+}
+
 }  // namespace
 
 F16Envelope measure_f16_envelope(const F16ModelConfig& config, double speed) {
@@ -62,12 +84,14 @@ F16Envelope measure_f16_envelope(const F16ModelConfig& config, double speed) {
   e.turn_radius = measure_turn(flight, speed, e.bank);
   e.pull_up_radius = measure_vertical(flight, speed, 1.0);
   e.push_over_radius = measure_vertical(flight, speed, -1.0);
+  e.steepest_descent = steepest_steady_descent(config, speed);
   return e;
 }
 
 AircraftLimits f16_limits(const F16ModelConfig& config, double speed) {
   const F16Envelope e = measure_f16_envelope(config, speed);
-  return {speed, e.turn_radius, std::max(e.pull_up_radius, e.push_over_radius), config.autopilot.max_climb};
+  return {speed, e.turn_radius, std::max(e.pull_up_radius, e.push_over_radius),
+          std::min(config.autopilot.max_climb, e.steepest_descent)};
 }
 
 F16AircraftModel::F16AircraftModel(const F16ModelConfig& config, double speed)

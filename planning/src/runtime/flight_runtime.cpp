@@ -161,7 +161,9 @@ std::optional<double> FlightRuntime::next_gate_arc() const {
 bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::span<const Gate> remaining(problem_.gates.data() + next_gate_, problem_.gates.size() - next_gate_);
-  std::optional<GlobalRoute> route = global_->plan(model_->state(), remaining, known());
+  // The local plans' margin: with thin layers (a shallow mu_max) the lattice's own 1 m would put route
+  // cells over a roof inside the blockage check's margin, and every detour would end on them again.
+  std::optional<GlobalRoute> route = global_->plan(model_->state(), remaining, known(), plan_margin());
   const double ms = elapsed_ms(t0);
   const bool ok = route && route->points.size() >= 2 && route->gate_points.size() == remaining.size();
   result_.events.push_back({kind, model_->state().time, ok, route ? route->expanded : 0, ms});
@@ -183,9 +185,7 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
                                const Eigen::Vector3d& exit_direction) {
   const auto t0 = std::chrono::steady_clock::now();
-  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
-  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
-  LocalPlan plan = local_->plan(model_->state(), goal, known(), settings_.clearance_margin + 0.5);
+  LocalPlan plan = local_->plan(model_->state(), goal, known(), plan_margin());
   const double ms = elapsed_ms(t0);
   result_.events.push_back({kind, model_->state().time, plan.found, plan.expanded, ms});
   result_.local_time_ms += ms;

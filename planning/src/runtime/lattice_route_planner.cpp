@@ -13,8 +13,9 @@ LatticeRoutePlanner::LatticeRoutePlanner(const Eigen::Vector3d& world_min, const
 }
 
 std::optional<GlobalRoute> LatticeRoutePlanner::plan(const AircraftState& from, std::span<const Gate> gates,
-                                                     const SpaceQuery& known) {
+                                                     const SpaceQuery& known, double margin) {
   GlobalPlanRequest request = request_;
+  request.settings.clearance_margin = margin;
   request.start = {from.position, from.yaw, from.pitch};
   request.space = &known;
   for (const Gate& g : gates) request.gates.push_back({g.position, g.normal});

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cassert>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -53,20 +55,30 @@ class GlobalHeuristic {
 
   double leg(const Eigen::Vector3i& from, Direction26 parent, const Eigen::Vector3i& to, Direction26 arrival) const {
     const Eigen::Vector3i offset = to - from;
-    switch (kind_) {
-      case GlobalHeuristicKind::euclidean: break;
-      case GlobalHeuristicKind::precomputed: return table_->paper_estimate(parent, offset, arrival);
-      case GlobalHeuristicKind::precomputed_admissible: return table_->admissible_estimate(parent, offset, arrival);
-      case GlobalHeuristicKind::obstacle_aware:
-        // The shell bound's turning terms matter only near the region; farther out the lattice-metric
-        // bound is as good and costs nothing.
-        if (offset.cwiseAbs().maxCoeff() <= 4 * table_->radius()) return table_->admissible_estimate(parent, offset, arrival);
-        return table_->lattice_metres(offset);
-    }
-    return offset.cast<double>().cwiseProduct(cell_size_).norm();
+    if (kind_ == GlobalHeuristicKind::euclidean) return offset.cast<double>().cwiseProduct(cell_size_).norm();
+    if (table_->in_region(offset)) return table_->cost(parent, offset, arrival);
+    // Outside the region every table kind is raised to the climb bound, which only binds on legs steeper
+    // than the lattice's diagonal climb (with a shallow mu_max the region is a few metres high).
+    return std::max(beyond_region(parent, offset, arrival),
+                    climb_metres(offset.z(), cell_size_, table_->policy()));
   }
 
  private:
+  double beyond_region(Direction26 parent, const Eigen::Vector3i& offset, Direction26 arrival) const {
+    switch (kind_) {
+      case GlobalHeuristicKind::precomputed: return table_->paper_estimate(parent, offset, arrival);
+      case GlobalHeuristicKind::obstacle_aware:
+        // The shell bound's turning terms matter only near the region; farther out the lattice-metric
+        // bound is as good and costs nothing.
+        if (offset.cwiseAbs().maxCoeff() > 4 * table_->radius()) return table_->lattice_metres(offset);
+        [[fallthrough]];
+      case GlobalHeuristicKind::precomputed_admissible: return table_->admissible_estimate(parent, offset, arrival);
+      case GlobalHeuristicKind::euclidean: break;
+    }
+    assert(false);
+    return 0.0;
+  }
+
   GlobalHeuristicKind kind_;
   Eigen::Vector3d cell_size_;
   std::shared_ptr<const CostToGoTable> table_;

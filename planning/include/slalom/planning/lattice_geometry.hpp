@@ -30,6 +30,15 @@ inline double lattice_metres(const Eigen::Vector3i& cells, const Eigen::Vector3d
   return std::sqrt(horizontal * horizontal + vertical * vertical);
 }
 
+// Under successive and alternating no move is vertical: every move that changes the layer also crosses a
+// cell horizontally, so a chain over `layers` layers costs at least |layers| sqrt(Sx^2 + Sz^2). When Sz is
+// much smaller than Sx (a shallow mu_max) this bounds steep legs far above lattice_metres(). A seminorm
+// that no single move exceeds, so as an estimate it is consistent. Zero under looping (vertical moves).
+inline double climb_metres(int layers, const Eigen::Vector3d& cell_size, VerticalPolicy policy) {
+  if (policy == VerticalPolicy::looping) return 0.0;
+  return std::abs(layers) * std::hypot(cell_size.x(), cell_size.z());
+}
+
 // A regular grid of cells over an axis-aligned world box, centred in it. Cells are (i, j, k) with i
 // fastest in the linear index.
 struct LatticeGeometry {

@@ -32,7 +32,7 @@ struct AutopilotCommand {
 // - bank: a roll-rate demand from the bank error, tracked by the ailerons (proportional: an integrator
 //   wound up during full-rate rolls and overshot the bank limit);
 // - coordination: the rudder drives sideslip to zero with a yaw damper about the turn's yaw rate;
-// - airspeed: proportional-integral throttle.
+// - airspeed: proportional-integral throttle plus a feed-forward of the thrust a climb and a turn need.
 // The integrators start at the trim controls, so a trimmed aircraft stays trimmed.
 class Autopilot {
  public:

@@ -15,11 +15,13 @@ struct F16Envelope {
   double pull_up_radius = 0.0;         // from level to the climb limit at the load-factor limit
   double push_over_radius = 0.0;       // from level to the dive limit at the negative load-factor limit
   double bank = 0.0;                   // steady bank held in the measured turn
+  double steepest_descent = 0.0;       // steepest steady descent at `speed`, flight-path angle magnitude
 };
 F16Envelope measure_f16_envelope(const F16ModelConfig& config = {}, double speed = 2.0);
 
 // The planner's limits from the measurement: Rh,min = the turn radius, Rv,min = the larger of the
-// pull-up and push-over radii (the planner assumes either), mu_max = the autopilot's climb limit.
+// pull-up and push-over radii (the planner assumes either), mu_max = the steepest steady descent (about
+// 10 deg at 2 m/s; it climbs steeper, but mu_max bounds the flight-path angle both ways).
 AircraftLimits f16_limits(const F16ModelConfig& config = {}, double speed = 2.0);
 
 // The paper's aircraft behind the planner's model interface: the full-scale low-fidelity F-16 with its

@@ -102,6 +102,9 @@ class FlightRuntime {
 
  private:
   const SpaceQuery& known() const { return problem_.world->known(); }
+  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
+  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
+  double plan_margin() const { return settings_.clearance_margin + 0.5; }
   void follow(std::vector<Eigen::Vector3d> points, std::vector<int> gate_tags);
   bool plan_global(PlanEvent::Kind kind);
   bool plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc, const Eigen::Vector3d& exit_direction);

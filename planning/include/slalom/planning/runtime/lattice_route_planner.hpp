@@ -17,7 +17,9 @@ class LatticeRoutePlanner final : public GlobalRoutePlanner {
   LatticeRoutePlanner(const Eigen::Vector3d& world_min, const Eigen::Vector3d& world_max, const AircraftLimits& limits,
                       const GlobalPlannerSettings& settings = {}, std::uint64_t max_expansions = 2'000'000);
 
-  std::optional<GlobalRoute> plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known) override;
+  // `margin` replaces settings.clearance_margin.
+  std::optional<GlobalRoute> plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known,
+                                  double margin) override;
 
   const std::vector<GlobalPlanResult>& results() const { return results_; }
 

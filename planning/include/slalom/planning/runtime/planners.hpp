@@ -30,9 +30,10 @@ struct GlobalRoute {
 class GlobalRoutePlanner {
  public:
   virtual ~GlobalRoutePlanner() = default;
-  // nullopt when no route exists over the known map.
+  // nullopt when no route exists over the known map. Every route segment keeps `margin` from known
+  // obstacles (as LocalPathPlanner::plan).
   virtual std::optional<GlobalRoute> plan(const AircraftState& from, std::span<const Gate> gates,
-                                          const SpaceQuery& known) = 0;
+                                          const SpaceQuery& known, double margin) = 0;
 };
 
 struct LocalPlan {
