@@ -123,17 +123,6 @@ struct GrowthRow {
   double time_ms, cpu_ms, cost, peak_rss_mb;
 };
 
-std::string status_name(SearchStatus s) {
-  switch (s) {
-    case SearchStatus::running: return "running";
-    case SearchStatus::found: return "found";
-    case SearchStatus::unreachable: return "unreachable";
-    case SearchStatus::stopped: return "stopped";
-    case SearchStatus::invalid_start: return "invalid_start";
-  }
-  return "?";
-}
-
 // Over offsets outside region `small` and inside `truth` (exact there), how much the paper's rule
 // overestimates the free-lattice optimum.
 struct Admissibility {
@@ -305,7 +294,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
     for (std::size_t i = 0; i < growth.size(); ++i) {
       const GrowthRow& g = growth[i];
       out << "  {\"cells\": " << g.cells << ", \"heuristic\": \"" << g.heuristic << "\", \"status\": \""
-          << status_name(g.status) << "\", \"expanded\": " << g.stats.expanded << ", \"revisited\": " << g.stats.revisited
+          << to_string(g.status) << "\", \"expanded\": " << g.stats.expanded << ", \"revisited\": " << g.stats.revisited
           << ", \"generated\": " << g.stats.generated << ", \"time_ms\": " << g.time_ms << ", \"cpu_ms\": " << g.cpu_ms
           << ", \"cost_m\": " << g.cost << ", \"peak_rss_mb\": " << g.peak_rss_mb << "}"
           << (i + 1 < growth.size() ? "," : "") << "\n";
@@ -324,7 +313,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
     out << "paper rule, region " << adm.region << " vs exact " << adm.truth_region << ": " << adm.over << " of "
         << adm.entries << " entries overestimated, by up to " << adm.max_over_m << " m (x" << adm.max_ratio << ")\n";
     for (const GrowthRow& g : growth)
-      out << g.cells << "^3 corner to corner, " << g.heuristic << ": " << status_name(g.status) << ", "
+      out << g.cells << "^3 corner to corner, " << g.heuristic << ": " << to_string(g.status) << ", "
           << g.stats.expanded << " expanded, " << g.time_ms << " ms (cpu " << g.cpu_ms << "), peak RSS " << g.peak_rss_mb
           << " MB\n";
   }

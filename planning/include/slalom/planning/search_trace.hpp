@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace slalom::planning {
@@ -29,5 +30,17 @@ enum class SearchStatus : std::uint8_t {
   stopped,      // the stop condition (limit, deadline, cancel) ended it
   invalid_start // the start is in collision or outside the world
 };
+
+// The identifiers the benchmarks' JSON and the debuggers' status lines use.
+constexpr std::string_view to_string(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::running: return "running";
+    case SearchStatus::found: return "found";
+    case SearchStatus::unreachable: return "unreachable";
+    case SearchStatus::stopped: return "stopped";
+    case SearchStatus::invalid_start: return "invalid_start";
+  }
+  return "?";
+}
 
 }  // namespace slalom::planning
