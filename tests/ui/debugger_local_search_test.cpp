@@ -2,6 +2,8 @@
 
 #include "editor_test_support.hpp"
 
+#include "slalom/ui/search_controls.hpp"
+
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_flight.hpp"
 
@@ -113,13 +115,13 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
   dock.set_course(local_course(), {});
   ASSERT_TRUE(dock.search());
   const TracePlayer& player = dock.recording()->player();
-  dock.step(5);
+  dock.controls().step(5);
   EXPECT_EQ(player.counts().expanded, 5u);
   EXPECT_FALSE(shown.segments.empty());
   EXPECT_TRUE(dock.node_text().contains("primitive: length"));
-  dock.step_back(5);
+  dock.controls().step_back(5);
   EXPECT_EQ(player.counts().expanded, 0u);
-  dock.seek(player.size());
+  dock.controls().seek(player.size());
   EXPECT_TRUE(dock.status_text().contains("found"));
   EXPECT_TRUE(dock.status_text().contains("reference length"));
 
@@ -150,8 +152,8 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
     EXPECT_EQ(dock.recording()->query().settings.heuristic, h);
     EXPECT_EQ(dock.selected(), TracePlayer::kNoNode);
   }
-  dock.set_speed(100000);
-  dock.set_running(true);
+  dock.controls().set_speed(100000);
+  dock.controls().set_running(true);
   EXPECT_TRUE(test::wait_until([&] { return dock.recording()->player().at_end(); }, 60'000));
 }
 

@@ -2,6 +2,7 @@
 
 #include "editor_test_support.hpp"
 
+#include "slalom/ui/search_controls.hpp"
 #include "slalom/ui/table_one_chart.hpp"
 
 #include <QBarSeries>
@@ -43,21 +44,21 @@ TEST(DebuggerSearchDock, StepsAndStepsBackThroughTheGlobalSearch) {
   ASSERT_EQ(dock.debugger.global_search().status(), planning::SearchStatus::found);
   EXPECT_EQ(player.cursor(), 0u);
 
-  dock.debugger.step(1);  // the root's expansion and the nodes it opened
+  dock.debugger.controls().step(1);  // the root's expansion and the nodes it opened
   EXPECT_EQ(player.counts().expanded, 1u);
   EXPECT_GT(player.counts().open, 0u);
   EXPECT_EQ(dock.shown.points.size(), player.counts().open + player.counts().closed);
   EXPECT_TRUE(dock.debugger.node_text().contains("g 0.0"));
 
-  dock.debugger.step(25);
+  dock.debugger.controls().step(25);
   EXPECT_EQ(player.counts().expanded, 26u);
-  dock.debugger.step_back(25);
+  dock.debugger.controls().step_back(25);
   EXPECT_EQ(player.counts().expanded, 1u);
-  dock.debugger.reset();
+  dock.debugger.controls().reset();
   EXPECT_EQ(player.cursor(), 0u);
   EXPECT_TRUE(dock.shown.points.empty());
 
-  dock.debugger.seek(player.size());
+  dock.debugger.controls().seek(player.size());
   EXPECT_EQ(player.counts().expanded, dock.debugger.global_search().stats().expanded);
   ASSERT_EQ(dock.shown.polylines.size(), 1u);  // the path
   EXPECT_EQ(dock.shown.polylines[0].points.size(), dock.debugger.global_search().path().size());
@@ -69,8 +70,8 @@ TEST(DebuggerSearchDock, RunPlaysUntilTheEndOfTheTrace) {
   Dock dock;
   dock.debugger.set_course(small_course(), {});
   ASSERT_TRUE(dock.debugger.search());
-  dock.debugger.set_speed(100000);
-  dock.debugger.set_running(true);
+  dock.debugger.controls().set_speed(100000);
+  dock.debugger.controls().set_running(true);
   EXPECT_TRUE(test::wait_until([&] { return dock.debugger.player()->at_end(); }, 60'000));
 }
 

@@ -1,5 +1,7 @@
 #include "slalom/ui/local_search_debugger.hpp"
 
+#include "slalom/ui/search_controls.hpp"
+
 #include "slalom/scene/course_flight.hpp"
 
 #include "slalom/planning/dubins_airplane.hpp"
@@ -9,12 +11,10 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QSlider>
 #include <QSpinBox>
-#include <QTimer>
 #include <QVBoxLayout>
 
-#include <cmath>
+#include <algorithm>
 #include <numbers>
 
 namespace slalom::ui {
@@ -27,17 +27,6 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr LocalHeuristic kHeuristics[] = {LocalHeuristic::h2, LocalHeuristic::h1, LocalHeuristic::euclidean};
 constexpr LocalColourBy kColours[] = {LocalColourBy::depth, LocalColourBy::h, LocalColourBy::reference};
 
-QString status_name(planning::SearchStatus s) {
-  switch (s) {
-    case planning::SearchStatus::running: return "running";
-    case planning::SearchStatus::found: return "found";
-    case planning::SearchStatus::unreachable: return "unreachable";
-    case planning::SearchStatus::stopped: return "stopped (expansion bound)";
-    case planning::SearchStatus::invalid_start: return "invalid start";
-  }
-  return "?";
-}
-
 }  // namespace
 
 LocalSearchDebugger::LocalSearchDebugger(ShowOverlays show, QWidget* parent)
@@ -48,33 +37,18 @@ LocalSearchDebugger::LocalSearchDebugger(ShowOverlays show, QWidget* parent)
         const Ray ray = view.pick_ray(at);
         pick(ray.origin, ray.direction);
         return true;
-      }),
-      timer_(new QTimer(this)) {
+      }) {
   heuristic_box_ = new QComboBox;
   for (const LocalHeuristic h : kHeuristics) heuristic_box_->addItem(QString::fromUtf8(to_string(h).data()));
   colour_box_ = new QComboBox;
   for (const LocalColourBy c : kColours) colour_box_->addItem(QString("colour by ") + to_string(c).data());
   auto* search_button = new QPushButton(tr("Search"));
-  auto* reset_button = new QPushButton(tr("Reset"));
-  auto* back_button = new QPushButton(tr("Step Back"));
-  auto* step_button = new QPushButton(tr("Step"));
-  auto* step_n_button = new QPushButton(tr("Step xN"));
-  run_button_ = new QPushButton(tr("Run"));
-  run_button_->setCheckable(true);
-  step_count_ = new QSpinBox;
-  step_count_->setRange(1, 100000);
-  step_count_->setValue(10);
-  speed_ = new QSpinBox;
-  speed_->setRange(1, 100000);
-  speed_->setValue(20);
-  speed_->setSuffix(tr(" exp/s"));
+  controls_ = new SearchControls(10, 20);
   node_box_ = new QSpinBox;
   node_box_->setRange(-1, 0);
   node_box_->setValue(-1);
   node_box_->setPrefix(tr("node "));
   node_box_->setSpecialValueText(tr("no node picked"));
-  timeline_ = new QSlider(Qt::Horizontal);
-  timeline_->setRange(0, 0);
   status_ = new QLabel(tr("No search yet."));
   node_ = new QLabel;
   legend_ = new QLabel;
@@ -83,34 +57,18 @@ LocalSearchDebugger::LocalSearchDebugger(ShowOverlays show, QWidget* parent)
 
   auto* top = new QHBoxLayout;
   for (QWidget* w : std::initializer_list<QWidget*>{heuristic_box_, search_button, colour_box_, node_box_}) top->addWidget(w);
-  auto* controls = new QHBoxLayout;
-  for (QWidget* w : std::initializer_list<QWidget*>{reset_button, back_button, step_button, step_n_button, step_count_, run_button_, speed_})
-    controls->addWidget(w);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
-  layout->addLayout(controls);
-  layout->addWidget(timeline_);
+  layout->addWidget(controls_);
   layout->addWidget(legend_);
   layout->addWidget(status_);
   layout->addWidget(node_);
 
   connect(search_button, &QPushButton::clicked, this, [this] { search(); });
-  connect(reset_button, &QPushButton::clicked, this, &LocalSearchDebugger::reset);
-  connect(back_button, &QPushButton::clicked, this, [this] { step_back(1); });
-  connect(step_button, &QPushButton::clicked, this, [this] { step(1); });
-  connect(step_n_button, &QPushButton::clicked, this, [this] { step(step_count_->value()); });
-  connect(run_button_, &QPushButton::toggled, this, &LocalSearchDebugger::set_running);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-    if (recording_ && static_cast<std::size_t>(v) != recording_->player().cursor()) seek(static_cast<std::size_t>(v));
-  });
+  connect(controls_, &SearchControls::moved, this, [this] { refresh(); });
   connect(colour_box_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
   connect(node_box_, &QSpinBox::valueChanged, this, [this](int v) {
     select_node(v < 0 ? TracePlayer::kNoNode : static_cast<std::uint32_t>(v));
-  });
-  timer_->setInterval(20);
-  connect(timer_, &QTimer::timeout, this, [this] {
-    step(std::max(1, static_cast<int>(std::lround(speed_->value() * timer_->interval() / 1000.0))));
-    if (!recording_ || recording_->player().at_end()) run_button_->setChecked(false);
   });
   refresh();
 }
@@ -118,7 +76,7 @@ LocalSearchDebugger::LocalSearchDebugger(ShowOverlays show, QWidget* parent)
 LocalSearchDebugger::~LocalSearchDebugger() = default;
 
 void LocalSearchDebugger::set_course(const scene::Course& course, const std::string& course_dir) {
-  set_running(false);
+  controls_->set_player(nullptr);
   recording_.reset();
   selected_ = TracePlayer::kNoNode;
   environment_ = std::make_unique<scene::Environment>(course, course_dir);
@@ -146,10 +104,10 @@ bool LocalSearchDebugger::search() {
     status_->setText(course_ ? tr("The course has no gate to search to.") : tr("No course to search."));
     return false;
   }
-  set_running(false);
+  controls_->set_player(nullptr);
   recording_ = std::make_unique<LocalSearchRecording>(*table_, *environment_, limits_, *query);
+  controls_->set_player(&recording_->player());
   selected_ = TracePlayer::kNoNode;
-  timeline_->setRange(0, static_cast<int>(recording_->player().size()));
   {
     const QSignalBlocker block(node_box_);
     node_box_->setRange(-1, static_cast<int>(recording_->positions().size()) - 1);
@@ -158,40 +116,6 @@ bool LocalSearchDebugger::search() {
   refresh();
   return true;
 }
-
-void LocalSearchDebugger::step(int expansions) {
-  if (!recording_) return;
-  step_expansions(recording_->player(), expansions);
-  refresh();
-}
-
-void LocalSearchDebugger::step_back(int expansions) {
-  if (!recording_) return;
-  step_back_expansions(recording_->player(), expansions);
-  refresh();
-}
-
-void LocalSearchDebugger::reset() {
-  set_running(false);
-  seek(0);
-}
-
-void LocalSearchDebugger::seek(std::size_t cursor) {
-  if (!recording_) return;
-  recording_->player().seek(cursor);
-  refresh();
-}
-
-void LocalSearchDebugger::set_running(bool running) {
-  if (running && recording_ && !recording_->player().at_end())
-    timer_->start();
-  else
-    timer_->stop();
-  if (run_button_->isChecked() != timer_->isActive()) run_button_->setChecked(timer_->isActive());
-  run_button_->setText(timer_->isActive() ? tr("Pause") : tr("Run"));
-}
-
-void LocalSearchDebugger::set_speed(int expansions_per_second) { speed_->setValue(expansions_per_second); }
 
 void LocalSearchDebugger::select_node(std::uint32_t node) {
   selected_ = recording_ && node < recording_->positions().size() ? node : TracePlayer::kNoNode;
@@ -217,10 +141,6 @@ void LocalSearchDebugger::refresh() {
     return;
   }
   const TracePlayer& player = recording_->player();
-  {
-    const QSignalBlocker block(timeline_);
-    timeline_->setValue(static_cast<int>(player.cursor()));
-  }
   const TraceCounts& c = player.counts();
   const planning::LocalPlanner& planner = recording_->planner();
   const std::uint32_t root = 0;
@@ -233,7 +153,9 @@ void LocalSearchDebugger::refresh() {
                        .arg(c.open)
                        .arg(c.closed)
                        .arg(to_string(recording_->query().settings.heuristic).data())
-                       .arg(status_name(planner.status()))
+                       // The recording's search stops only at its expansion bound: say so.
+                       .arg(planner.status() == planning::SearchStatus::stopped ? tr("stopped (expansion bound)")
+                                                                                 : to_string(planner.status()).data())
                        .arg(recording_->time_ms(), 0, 'f', 1)
                        .arg(static_cast<double>(recording_->reference_length(root)), 0, 'f', 1));
   const std::uint32_t shown = selected_ != TracePlayer::kNoNode ? selected_ : player.current_node();

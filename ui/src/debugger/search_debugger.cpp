@@ -1,6 +1,7 @@
 #include "slalom/ui/search_debugger.hpp"
 
 #include "slalom/ui/global_search_recording.hpp"
+#include "slalom/ui/search_controls.hpp"
 #include "slalom/ui/table_one_chart.hpp"
 
 #include <QComboBox>
@@ -9,13 +10,10 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
-#include <QSlider>
-#include <QSpinBox>
 #include <QTableWidget>
-#include <QTimer>
 #include <QVBoxLayout>
 
-#include <cmath>
+#include <algorithm>
 #include <numbers>
 
 namespace slalom::ui {
@@ -29,17 +27,6 @@ constexpr GlobalHeuristicKind kHeuristics[] = {GlobalHeuristicKind::euclidean, G
                                                 GlobalHeuristicKind::precomputed_admissible,
                                                 GlobalHeuristicKind::obstacle_aware};
 constexpr TraceColourBy kColours[] = {TraceColourBy::f, TraceColourBy::g, TraceColourBy::h};
-
-QString status_name(planning::SearchStatus s) {
-  switch (s) {
-    case planning::SearchStatus::running: return "running";
-    case planning::SearchStatus::found: return "found";
-    case planning::SearchStatus::unreachable: return "unreachable";
-    case planning::SearchStatus::stopped: return "stopped";
-    case planning::SearchStatus::invalid_start: return "invalid start";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -57,28 +44,14 @@ planning::GlobalPlanRequest global_request(const scene::Course& course, const pl
 }
 
 SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
-    : QWidget(parent), show_(std::move(show)), timer_(new QTimer(this)) {
+    : QWidget(parent), show_(std::move(show)) {
   heuristic_box_ = new QComboBox;
   for (const GlobalHeuristicKind k : kHeuristics) heuristic_box_->addItem(QString::fromUtf8(to_string(k).data()));
   colour_box_ = new QComboBox;
   for (const TraceColourBy c : kColours) colour_box_->addItem(QString("colour by ") + to_string(c).data());
   auto* search_button = new QPushButton(tr("Search"));
   auto* compare_button = new QPushButton(tr("Compare"));
-  auto* reset_button = new QPushButton(tr("Reset"));
-  auto* back_button = new QPushButton(tr("Step Back"));
-  auto* step_button = new QPushButton(tr("Step"));
-  auto* step_n_button = new QPushButton(tr("Step xN"));
-  run_button_ = new QPushButton(tr("Run"));
-  run_button_->setCheckable(true);
-  step_count_ = new QSpinBox;
-  step_count_->setRange(1, 1000000);
-  step_count_->setValue(100);
-  speed_ = new QSpinBox;
-  speed_->setRange(1, 100000);
-  speed_->setValue(200);
-  speed_->setSuffix(tr(" exp/s"));
-  timeline_ = new QSlider(Qt::Horizontal);
-  timeline_->setRange(0, 0);
+  controls_ = new SearchControls(100, 200);
   status_ = new QLabel(tr("No search yet."));
   node_ = new QLabel;
   legend_ = new QLabel;
@@ -94,13 +67,9 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   top->addWidget(heuristic_box_);
   top->addWidget(search_button);
   top->addWidget(compare_button);
-  auto* controls = new QHBoxLayout;
-  for (QWidget* w : std::initializer_list<QWidget*>{reset_button, back_button, step_button, step_n_button, step_count_, run_button_, speed_})
-    controls->addWidget(w);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
-  layout->addLayout(controls);
-  layout->addWidget(timeline_);
+  layout->addWidget(controls_);
   layout->addWidget(colour_box_);
   layout->addWidget(legend_);
   layout->addWidget(status_);
@@ -110,28 +79,15 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
 
   connect(search_button, &QPushButton::clicked, this, [this] { search(); });
   connect(compare_button, &QPushButton::clicked, this, &SearchDebugger::compare);
-  connect(reset_button, &QPushButton::clicked, this, &SearchDebugger::reset);
-  connect(back_button, &QPushButton::clicked, this, [this] { step_back(1); });
-  connect(step_button, &QPushButton::clicked, this, [this] { step(1); });
-  connect(step_n_button, &QPushButton::clicked, this, [this] { step(step_count_->value()); });
-  connect(run_button_, &QPushButton::toggled, this, &SearchDebugger::set_running);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-    if (player_ && static_cast<std::size_t>(v) != player_->cursor()) seek(static_cast<std::size_t>(v));
-  });
+  connect(controls_, &SearchControls::moved, this, [this] { refresh(); });
   connect(colour_box_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
-  // The timer ticks at up to 50 Hz and advances as many expansions as the speed asks for.
-  timer_->setInterval(20);
-  connect(timer_, &QTimer::timeout, this, [this] {
-    step(std::max(1, static_cast<int>(std::lround(speed_->value() * timer_->interval() / 1000.0))));
-    if (!player_ || player_->at_end()) run_button_->setChecked(false);
-  });
   refresh();
 }
 
 SearchDebugger::~SearchDebugger() = default;
 
 void SearchDebugger::set_course(const scene::Course& course, const std::string& course_dir) {
-  set_running(false);
+  controls_->set_player(nullptr);
   player_.reset();
   search_.set_trace(nullptr);
   context_.reset();
@@ -149,7 +105,7 @@ bool SearchDebugger::search() {
     status_->setText(tr("No course to search."));
     return false;
   }
-  set_running(false);
+  controls_->set_running(false);
   try {
     const planning::GlobalPlanRequest request = global_request(*course_, *environment_, heuristic());
     context_ = std::make_unique<planning::GlobalPlanContext>(request, planner_.table_for(request));
@@ -160,45 +116,12 @@ bool SearchDebugger::search() {
   RecordedGlobalSearch recorded = record_global_search(search_, *context_);
   search_ms_ = recorded.time_ms;
   positions_ = std::move(recorded.positions);
+  controls_->set_player(nullptr);
   player_.emplace(std::move(recorded.trace));
-  timeline_->setRange(0, static_cast<int>(player_->size()));
+  controls_->set_player(&*player_);
   refresh();
   return true;
 }
-
-void SearchDebugger::step(int expansions) {
-  if (!player_) return;
-  step_expansions(*player_, expansions);
-  refresh();
-}
-
-void SearchDebugger::step_back(int expansions) {
-  if (!player_) return;
-  step_back_expansions(*player_, expansions);
-  refresh();
-}
-
-void SearchDebugger::reset() {
-  set_running(false);
-  seek(0);
-}
-
-void SearchDebugger::seek(std::size_t cursor) {
-  if (!player_) return;
-  player_->seek(cursor);
-  refresh();
-}
-
-void SearchDebugger::set_running(bool running) {
-  if (running && player_ && !player_->at_end())
-    timer_->start();
-  else
-    timer_->stop();
-  if (run_button_->isChecked() != timer_->isActive()) run_button_->setChecked(timer_->isActive());
-  run_button_->setText(timer_->isActive() ? tr("Pause") : tr("Run"));
-}
-
-void SearchDebugger::set_speed(int expansions_per_second) { speed_->setValue(expansions_per_second); }
 
 void SearchDebugger::compare() {
   if (!course_ || !environment_) {
@@ -213,7 +136,7 @@ void SearchDebugger::compare() {
     table_->insertRow(row);
     const QStringList cells{QString::fromUtf8(to_string(k).data()), QString::number(r.stats.expanded),
                             QString::number(r.stats.revisited), QString::number(r.stats.generated),
-                            r.status == planning::SearchStatus::found ? QString::number(r.cost, 'f', 1) : status_name(r.status),
+                            r.status == planning::SearchStatus::found ? QString::number(r.cost, 'f', 1) : to_string(r.status).data(),
                             QString::number(r.time_ms, 'f', 1)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
     rows.push_back({cells[0], r.stats.expanded, r.stats.revisited, r.time_ms});
@@ -234,10 +157,6 @@ void SearchDebugger::refresh() {
     if (show_) show_({});
     return;
   }
-  {
-    const QSignalBlocker block(timeline_);
-    timeline_->setValue(static_cast<int>(player_->cursor()));
-  }
   const TraceCounts& c = player_->counts();
   status_->setText(tr("event %1 / %2 | expanded %3, revisited %4, generated %5, re-opened %6 | open %7, closed %8 | "
                       "search %9: %10 ms")
@@ -249,7 +168,7 @@ void SearchDebugger::refresh() {
                        .arg(c.reopened)
                        .arg(c.open)
                        .arg(c.closed)
-                       .arg(status_name(search_.status()))
+                       .arg(to_string(search_.status()).data())
                        .arg(search_ms_, 0, 'f', 1));
   const std::uint32_t current = player_->current_node();
   if (current == TracePlayer::kNoNode) {

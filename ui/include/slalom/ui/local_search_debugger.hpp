@@ -18,12 +18,11 @@
 
 class QComboBox;
 class QLabel;
-class QPushButton;
-class QSlider;
 class QSpinBox;
-class QTimer;
 
 namespace slalom::ui {
+
+class SearchControls;
 
 // The local best-first debugger: searches from the course's start to its first gate once with a trace
 // (over the known obstacles, the course aircraft's primitives) and replays it like the global dock:
@@ -44,18 +43,14 @@ class LocalSearchDebugger : public QWidget {
   bool search();  // with the chosen heuristic; false with a message when there is no course or gate
   void set_heuristic(planning::LocalHeuristic heuristic);
   void set_colour_by(LocalColourBy by);
-  void step(int expansions);
-  void step_back(int expansions);
-  void reset();
-  void seek(std::size_t cursor);
-  void set_running(bool running);
-  void set_speed(int expansions_per_second);
   void select_node(std::uint32_t node);  // TracePlayer::kNoNode: none
   void pick(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);  // selects the nearest node
 
   // A click in the view picks the node nearest to the click's ray.
   ViewportTool* pick_tool() { return &pick_tool_; }
 
+  // Step, back, run, seek: over the recording's player; the dock redraws after every move.
+  SearchControls& controls() { return *controls_; }
   const LocalSearchRecording* recording() const { return recording_.get(); }
   std::uint32_t selected() const { return selected_; }
   QString status_text() const;
@@ -77,15 +72,11 @@ class LocalSearchDebugger : public QWidget {
 
   QComboBox* heuristic_box_;
   QComboBox* colour_box_;
-  QSpinBox* step_count_;
-  QSpinBox* speed_;
   QSpinBox* node_box_;
-  QPushButton* run_button_;
-  QSlider* timeline_;
+  SearchControls* controls_;
   QLabel* status_;
   QLabel* node_;
   QLabel* legend_;
-  QTimer* timer_;
 };
 
 }  // namespace slalom::ui

@@ -17,14 +17,11 @@
 
 class QComboBox;
 class QLabel;
-class QPushButton;
-class QSlider;
-class QSpinBox;
 class QTableWidget;
-class QTimer;
 
 namespace slalom::ui {
 
+class SearchControls;
 class TableOneChart;
 
 // The request the global planner gets for a course: its world, start and gates (normals from yaw and
@@ -49,14 +46,10 @@ class SearchDebugger : public QWidget {
   // Searches the current course with the chosen heuristic, recording the trace; false with a message
   // in the status line when there is no course or it cannot be planned.
   bool search();
-  void step(int expansions);        // forwards by whole expansions
-  void step_back(int expansions);   // backwards by whole expansions
-  void reset();                     // cursor to the start of the trace
-  void seek(std::size_t cursor);    // cursor to an event index
-  void set_running(bool running);   // plays at the speed's expansions per second
-  void set_speed(int expansions_per_second);
-  void compare();                   // fills table() with one row per heuristic
+  void compare();  // fills table() with one row per heuristic
 
+  // Step, back, run, seek: over the trace's player; the dock redraws after every move.
+  SearchControls& controls() { return *controls_; }
   const TracePlayer* player() const { return player_ ? &*player_ : nullptr; }
   const planning::GlobalSearch& global_search() const { return search_; }
   QTableWidget* table() const { return table_; }
@@ -80,16 +73,12 @@ class SearchDebugger : public QWidget {
 
   QComboBox* heuristic_box_;
   QComboBox* colour_box_;
-  QSpinBox* step_count_;
-  QSpinBox* speed_;
-  QPushButton* run_button_;
-  QSlider* timeline_;
+  SearchControls* controls_;
   QLabel* status_;
   QLabel* node_;
   QLabel* legend_;
   QTableWidget* table_;
   TableOneChart* chart_;
-  QTimer* timer_;
 };
 
 }  // namespace slalom::ui
