@@ -128,17 +128,9 @@ TEST(DebuggerLatticeInspectorDock, PicksCellsSwitchesPolicyAndShowsTheHeatMap) {
   EXPECT_GT(centre.blue(), 200);
   EXPECT_LT(centre.red(), 50);
 
-  Viewport view;
-  view.set_course(&course);
-  view.resize(640, 480);
-  view.show();
-  view.set_view(ViewPreset::top);
-  view.set_tool(dock.pick_tool());
+  const auto view = test::top_view(course, dock.pick_tool());
   const Eigen::Vector3d target(300, 100, dock.inspector()->geometry().centre(dock.inspector()->cell()).z());
-  const auto at = view.project(target);
-  ASSERT_TRUE(at);
-  QMouseEvent press(QEvent::MouseButtonPress, *at, view.mapToGlobal(*at), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-  QCoreApplication::sendEvent(&view, &press);
+  ASSERT_TRUE(test::press_at(*view, target));
   EXPECT_EQ(dock.inspector()->cell(), dock.inspector()->geometry().cell_containing(target));
 }
 

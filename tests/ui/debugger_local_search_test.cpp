@@ -132,18 +132,10 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
   EXPECT_NE(std::find(shown.point_rgba.begin(), shown.point_rgba.end(), kSelectedNodeRgba), shown.point_rgba.end());
 
   // A click in the view picks the node drawn under it.
-  scene::Course course = local_course();
-  Viewport view;
-  view.set_course(&course);
-  view.resize(640, 480);
-  view.show();
-  view.set_view(ViewPreset::top);
-  view.set_tool(dock.pick_tool());
+  const scene::Course course = local_course();
+  const auto view = test::top_view(course, dock.pick_tool());
   const std::uint32_t clicked = dock.recording()->planner().path_nodes()[4];
-  const auto at = view.project(dock.recording()->positions()[clicked].cast<double>());
-  ASSERT_TRUE(at);
-  QMouseEvent press(QEvent::MouseButtonPress, *at, view.mapToGlobal(*at), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-  QCoreApplication::sendEvent(&view, &press);
+  ASSERT_TRUE(test::press_at(*view, dock.recording()->positions()[clicked].cast<double>()));
   EXPECT_EQ(dock.selected(), clicked);
 
   for (const auto h : {planning::LocalHeuristic::h1, planning::LocalHeuristic::euclidean}) {

@@ -1,7 +1,7 @@
 #pragma once
 
-// Shared by the editor's widget tests: one QApplication for the test executable, isolated settings, a
-// main window whose prompts are answered by the test, and mouse input addressed by world position.
+// Shared by the widget tests: one QApplication for the test executable, isolated settings, a main
+// window whose prompts are answered by the test, and mouse input addressed by world position.
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -135,6 +135,25 @@ inline void send_mouse(QWidget& widget, QEvent::Type type, const QPointF& pos, Q
                        Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
   QMouseEvent event(type, pos, widget.mapToGlobal(pos), button, buttons, modifiers);
   QApplication::sendEvent(&widget, &event);
+}
+
+// Presses the left button where `world` is drawn; false when the view does not show it.
+inline bool press_at(Viewport& view, const Eigen::Vector3d& world) {
+  const auto at = view.project(world);
+  if (!at) return false;
+  send_mouse(view, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
+  return true;
+}
+
+// A shown 640 x 480 view of `course` (which must outlive it) from the top, its clicks going to `tool`.
+inline std::unique_ptr<Viewport> top_view(const scene::Course& course, ViewportTool* tool) {
+  auto view = std::make_unique<Viewport>();
+  view->set_course(&course);
+  view->resize(640, 480);
+  view->show();
+  view->set_view(ViewPreset::top);
+  view->set_tool(tool);
+  return view;
 }
 
 inline void click(QWidget& widget, const QPointF& pos) {

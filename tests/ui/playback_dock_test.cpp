@@ -80,10 +80,7 @@ TEST(PlaybackDock, TheInjectToolDropsAnObstacleWhereTheUserClicks) {
   v.viewport.set_view(ViewPreset::top);
   QCoreApplication::processEvents();
   const Eigen::Vector3d target(300, 150, 60);  // at the aircraft's height: the tool drops it there
-  const auto at = v.viewport.project(target);
-  ASSERT_TRUE(at);
-  QMouseEvent press(QEvent::MouseButtonPress, *at, v.viewport.mapToGlobal(*at), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-  QCoreApplication::sendEvent(&v.viewport, &press);
+  ASSERT_TRUE(test::press_at(v.viewport, target));
   v.dock.set_speed(5);
   v.dock.set_playing(true);
   ASSERT_TRUE(test::wait_until([&] { return v.dock.snapshot() && v.dock.snapshot()->injected.size() == 1; }, 60'000));
