@@ -2,6 +2,8 @@
 
 #include "editor_test_support.hpp"
 
+#include "slalom/ui/search_controls.hpp"
+
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_flight.hpp"
 
@@ -113,13 +115,13 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
   dock.set_course(local_course(), {});
   ASSERT_TRUE(dock.search());
   const TracePlayer& player = dock.recording()->player();
-  dock.step(5);
+  dock.controls().step(5);
   EXPECT_EQ(player.counts().expanded, 5u);
   EXPECT_FALSE(shown.segments.empty());
   EXPECT_TRUE(dock.node_text().contains("primitive: length"));
-  dock.step_back(5);
+  dock.controls().step_back(5);
   EXPECT_EQ(player.counts().expanded, 0u);
-  dock.seek(player.size());
+  dock.controls().seek(player.size());
   EXPECT_TRUE(dock.status_text().contains("found"));
   EXPECT_TRUE(dock.status_text().contains("reference length"));
 
@@ -130,18 +132,10 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
   EXPECT_NE(std::find(shown.point_rgba.begin(), shown.point_rgba.end(), kSelectedNodeRgba), shown.point_rgba.end());
 
   // A click in the view picks the node drawn under it.
-  scene::Course course = local_course();
-  Viewport view;
-  view.set_course(&course);
-  view.resize(640, 480);
-  view.show();
-  view.set_view(ViewPreset::top);
-  view.set_tool(dock.pick_tool());
+  const scene::Course course = local_course();
+  const auto view = test::top_view(course, dock.pick_tool());
   const std::uint32_t clicked = dock.recording()->planner().path_nodes()[4];
-  const auto at = view.project(dock.recording()->positions()[clicked].cast<double>());
-  ASSERT_TRUE(at);
-  QMouseEvent press(QEvent::MouseButtonPress, *at, view.mapToGlobal(*at), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-  QCoreApplication::sendEvent(&view, &press);
+  ASSERT_TRUE(test::press_at(*view, dock.recording()->positions()[clicked].cast<double>()));
   EXPECT_EQ(dock.selected(), clicked);
 
   for (const auto h : {planning::LocalHeuristic::h1, planning::LocalHeuristic::euclidean}) {
@@ -150,8 +144,8 @@ TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
     EXPECT_EQ(dock.recording()->query().settings.heuristic, h);
     EXPECT_EQ(dock.selected(), TracePlayer::kNoNode);
   }
-  dock.set_speed(100000);
-  dock.set_running(true);
+  dock.controls().set_speed(100000);
+  dock.controls().set_running(true);
   EXPECT_TRUE(test::wait_until([&] { return dock.recording()->player().at_end(); }, 60'000));
 }
 
