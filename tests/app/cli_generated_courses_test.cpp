@@ -52,9 +52,9 @@ TEST(CliGeneratedCourses, TwentyCoursesAreFlownByThePointMassModelAndPassTheChec
   EXPECT_GE(replans, 1u);
 }
 
-// The F-16 takes about 3 s to generate its primitive table on every `slalom plan`: every fourth course.
-TEST(CliGeneratedCourses, TheF16FliesEveryFourthCourseAndPassesTheCheckerWithItsMeasuredLimits) {
-  for (std::uint32_t seed = 1; seed <= kCourses; seed += 1)
+// The same courses and checker tolerances for the F-16, at its measured limits (Rh,min 19 m, mu_max 10 deg).
+TEST(CliGeneratedCourses, TwentyCoursesAreFlownByTheF16AndPassTheChecker) {
+  for (std::uint32_t seed = 1; seed <= kCourses; ++seed)
     fly_and_check(slalom::test::CourseGenerator(seed).make(), "seed" + std::to_string(seed), "f16", slalom::test::FlightLimits::f16());
 }
 
