@@ -5,7 +5,7 @@
 // consecutive gates, so that the aircraft has to replan around them.
 //
 // Feasible by construction, for an aircraft with Rh,min = Rv,min = 20 m and mu_max = 45 deg (the course
-// defaults; the F-16's 19 m / 21.8 m / 10 deg fit too, its steeper legs taken in climbing turns). Drawn candidates are rejected, and drawn again, when:
+// defaults; the F-16's 19 m / 21.3 m / 10 deg fit too, its steeper legs taken in climbing turns). Drawn candidates are rejected, and drawn again, when:
 //  - a gate is less than 150 m (7.5 Rh,min) in plan view from the previous gate or the start, or its
 //    height differs from the previous one by more than 0.4 of that distance (a climb well within mu_max);
 //  - a gate's axis, 60 m before and after it, leaves the world shrunk by 40 m (room to line up and to
