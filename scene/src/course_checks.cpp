@@ -1,5 +1,7 @@
 #include "slalom/scene/course_checks.hpp"
 
+#include "slalom/scene/course_flight.hpp"
+
 #include "slalom/planning/dubins.hpp"
 #include "slalom/scene/shape_geometry.hpp"
 
@@ -53,15 +55,15 @@ void check_hoop(const Course& c, std::size_t index, std::vector<Problem>& out) {
 }
 
 // Leaving `from` along its heading, the aircraft must arrive at gate `to` along the gate's heading,
-// climbing no steeper than max_climb_deg on the way.
-void check_leg(const Course& c, const std::string& from_name, const Eigen::Vector3d& from, double from_yaw_deg,
-               std::size_t to, std::vector<Problem>& out) {
+// climbing no steeper than mu_max on the way.
+void check_leg(const Course& c, const planning::AircraftLimits& limits, const std::string& from_name,
+               const Eigen::Vector3d& from, double from_yaw_deg, std::size_t to, std::vector<Problem>& out) {
   const Gate& g = c.gates[to];
-  const double r = c.aircraft.min_turn_radius;
+  const double r = limits.min_turn_radius;
   const double path = planning::dubins_length({from.x(), from.y(), from_yaw_deg * kDegToRad},
                                               {g.position.x(), g.position.y(), g.yaw_deg * kDegToRad}, r);
   const double climb = std::abs(g.position.z() - from.z());
-  const double max_climb = path * std::tan(c.aircraft.max_climb_deg * kDegToRad);
+  const double max_climb = path * std::tan(limits.max_climb);
   if (!(climb > max_climb)) return;
   out.push_back({Problem::Severity::warning, "gates[" + std::to_string(to) + "].position",
                  from_name + " -> gate " + g.id + ": too close to be flown directly: " + fixed1(climb) +
@@ -71,16 +73,31 @@ void check_leg(const Course& c, const std::string& from_name, const Eigen::Vecto
                  ItemRef{ItemRef::Kind::gate, static_cast<int>(to)}});
 }
 
+// validate() checks gate pitch against the block's max_climb_deg; the F-16 flies its own, measured one.
+void check_measured_pitch(const Course& c, const planning::AircraftLimits& limits, std::size_t i,
+                          std::vector<Problem>& out) {
+  const Gate& g = c.gates[i];
+  const double max_pitch_deg = limits.max_climb / kDegToRad + c.align_tolerance_deg;
+  if (c.aircraft.model != "f16" || !(std::abs(g.pitch_deg) > max_pitch_deg)) return;
+  out.push_back({Problem::Severity::warning, "gates[" + std::to_string(i) + "].pitch_deg",
+                 fixed1(g.pitch_deg) + " is steeper than the F-16's measured climb limit " +
+                     fixed1(limits.max_climb / kDegToRad) + " plus align_tolerance_deg " +
+                     fixed1(c.align_tolerance_deg) + ": the gate cannot be passed aligned",
+                 ItemRef{ItemRef::Kind::gate, static_cast<int>(i)}});
+}
+
 }  // namespace
 
 std::vector<Problem> check_flyability(const Course& c) {
   std::vector<Problem> out;
+  const planning::AircraftLimits limits = flown_limits(c.aircraft);
   std::string from_name = "start";
   Eigen::Vector3d from = c.start.position;
   double from_yaw_deg = c.start.yaw_deg;
   for (std::size_t i = 0; i < c.gates.size(); ++i) {
     check_hoop(c, i, out);
-    check_leg(c, from_name, from, from_yaw_deg, i, out);
+    check_measured_pitch(c, limits, i, out);
+    check_leg(c, limits, from_name, from, from_yaw_deg, i, out);
     from_name = "gate " + c.gates[i].id;
     from = c.gates[i].position;
     from_yaw_deg = c.gates[i].yaw_deg;

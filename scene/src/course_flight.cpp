@@ -30,6 +30,11 @@ planning::AircraftLimits aircraft_limits(const AircraftSpec& spec) {
           .max_climb = spec.max_climb_deg * kDegToRad};
 }
 
+planning::AircraftLimits flown_limits(const AircraftSpec& spec) {
+  if (spec.model != "f16" || !(spec.speed > 0.0)) return aircraft_limits(spec);
+  return planning::f16::f16_limits(planning::f16::F16ModelConfig{}, spec.speed);
+}
+
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec) {
   if (model == "point-mass") return std::make_unique<planning::PointMassModel>(aircraft_limits(spec));
   // The paper's 1/100 F-16 flies at the course's speed; its limits are measured, not taken from the file.
@@ -53,8 +58,8 @@ planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning
 
 CourseFlight fly_course(const Course& course, const std::filesystem::path& course_dir, const FlightOptions& options) {
   CourseFlight flight;
-  flight.limits = aircraft_limits(course.aircraft);
   const auto model = make_aircraft_model(options.aircraft_model.value_or(course.aircraft.model), course.aircraft);
+  flight.limits = model->limits();
   const planning::PrimitiveTable table = planning::generate_primitives(*model);
 
   SensedEnvironment world(Environment(course, course_dir, options.environment));

@@ -69,5 +69,20 @@ TEST(CourseChecks, ATurnAroundGivesRoomToClimbByItsDubinsLength) {
   EXPECT_TRUE(mentions(problems, kG2, "150.0 m of height change, but the shortest path (Dubins distance 145.2 m"));
 }
 
+// With the F-16 the checks use its measured limits (19 m, 10 degrees at 2 m/s), not the block's 45 degrees.
+TEST(CourseChecks, TheF16IsCheckedAgainstItsMeasuredClimbLimit) {
+  Course c = open_course();
+  c.gates[1] = Gate{"G2", {330, 40, 75}, 0, 0, 8};  // 15 m up over 30 m: 27 degrees
+  EXPECT_TRUE(live_problems(c).empty());
+  c.aircraft.model = "f16";
+  const auto problems = live_problems(c);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_TRUE(mentions(problems, kG2, "gate G1 -> gate G2: too close to be flown directly"));
+  c.gates[1] = Gate{"G2", {600, 300, 80}, 90, 35, 8};  // pitched 35 degrees: 10 + 20 cannot pass it
+  EXPECT_TRUE(mentions(live_problems(c), kG2, "steeper than the F-16's measured climb limit 10.0"));
+  c.aircraft.model = "point-mass";
+  EXPECT_TRUE(live_problems(c).empty());
+}
+
 }  // namespace
 }  // namespace slalom::scene
