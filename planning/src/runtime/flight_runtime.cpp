@@ -59,7 +59,7 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   result_ = {};
   model_->reset(problem.start);
   next_gate_ = 0;
-  gate_refined_ = false;
+  gate_approach_tries_ = 0;
   flying_emergency_ = false;
   path_.clear();
   path_arc_.clear();
@@ -126,7 +126,7 @@ FlightStatus FlightRuntime::step() {
     if (crossing && crossing->passed) {
       result_.gates_passed.push_back({next_gate_, now.time, crossing->point, crossing->offset, crossing->angle});
       ++next_gate_;
-      gate_refined_ = false;
+      gate_approach_tries_ = 0;
       if (next_gate_ == problem_.gates.size()) {
         finish(FlightStatus::ok);
         return result_.status;
@@ -178,7 +178,7 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   for (std::size_t k = 0; k < route->gate_points.size(); ++k) tags[route->gate_points[k]] = static_cast<int>(next_gate_ + k);
   follow(route->points, std::move(tags));
   check_astray_ = true;
-  gate_refined_ = false;
+  gate_approach_tries_ = 0;
   return true;
 }
 
@@ -324,7 +324,7 @@ bool FlightRuntime::plan_detour(const Blockage& blocked) {
     const auto gate_arc = next_gate_arc();
     if (gate_arc && *gate_arc <= s) {
       const Gate& gate = problem_.gates[next_gate_];
-      gate_refined_ = true;
+      gate_approach_tries_ = kGateApproachTries;
       return plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);
     }
     const Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
@@ -344,12 +344,19 @@ LocalGoal FlightRuntime::gate_goal(const Gate& gate) const {
 }
 
 void FlightRuntime::refine_gate() {
-  if (gate_refined_) return;
+  // From gate_refine_distance the route still has room to line up with a gate it curls into (a lattice
+  // route meets a gate whose heading lies between two lattice directions up to 22.5 degrees off). A
+  // search to so far a goal can fail where one from closer succeeds: a failure is tried once more from
+  // 60 % of the distance. On a second failure the route still leads through the gate.
+  constexpr double kSecondTry = 0.6;
+  if (gate_approach_tries_ >= kGateApproachTries) return;
   const auto gate_arc = next_gate_arc();
-  if (!gate_arc || *gate_arc - follower_->progress() > settings_.gate_refine_distance) return;
-  gate_refined_ = true;
+  const double distance = settings_.gate_refine_distance * (gate_approach_tries_ == 0 ? 1.0 : kSecondTry);
+  if (!gate_arc || *gate_arc - follower_->progress() > distance) return;
+  ++gate_approach_tries_;
   const Gate& gate = problem_.gates[next_gate_];
-  plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);  // on failure the route still leads through it
+  if (plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal))
+    gate_approach_tries_ = kGateApproachTries;
 }
 
 void FlightRuntime::update_emergency() {

@@ -33,7 +33,7 @@ struct RuntimeSettings {
   double control_step = 0.1;       // s between guidance commands and sensing
   double sample_period = 0.5;      // s between trajectory samples (course-format: at most 0.5 s)
   double clearance_margin = 2.0;   // m every planned point keeps from known obstacles
-  double gate_refine_distance = 60.0;  // m of path before a gate at which the local planner refines it
+  double gate_refine_distance = 100.0;  // m of path before a gate at which the local planner refines it
   double subgoal_beyond = 40.0;    // m of free path past a blockage before the local subgoal (2 Rh,min)
   double emergency_period = 1.0;   // s between emergency-plan updates while nothing changes
 };
@@ -158,7 +158,9 @@ class FlightRuntime {
   std::size_t step_index_ = 0;    // control steps flown
   TrackPrediction prediction_;
   std::size_t next_gate_ = 0;
-  bool gate_refined_ = false;
+  // Gate approaches tried for the next gate (refine_gate()); kGateApproachTries: done, or not wanted.
+  static constexpr int kGateApproachTries = 2;
+  int gate_approach_tries_ = 0;
   bool flying_emergency_ = false;
   double emergency_end_time_ = 0.0;
   double max_time_ = 0.0;
