@@ -1,5 +1,7 @@
 #pragma once
 
+#include "slalom/planning/zeroed_array.hpp"
+
 #include <cassert>
 #include <algorithm>
 #include <cstdint>
@@ -9,7 +11,9 @@ namespace slalom::planning {
 
 // Maps a search state's key to its index in the node store. Two modes behind one interface:
 // - dense: the key space is [0, n) and small enough for an array. Each slot holds (stamp << 32 | node);
-//   a slot whose stamp is not the current one is empty, so reset() costs O(1), not a full clear.
+//   a slot whose stamp is not the current one is empty, so reset() costs O(1), not a full clear. The
+//   array is zeroed memory (ZeroedArray): growing it costs the pages a query touches, not its size (a
+//   replan of the F-16's thin-layered lattice grew it to 200 MB, 85 ms of page zeroing for 393 nodes).
 // - hashed: open addressing with linear probing, for keys made on the fly (continuous states keyed by a
 //   discretisation) or key spaces too large for an array. reset() clears only the table the previous
 //   query grew, so its cost is proportional to that query's work.
@@ -21,9 +25,9 @@ class NodeIndex {
   void reset(std::uint64_t dense_key_count) {
     dense_mode_ = dense_key_count > 0;
     if (dense_mode_) {
-      if (dense_.size() < dense_key_count) dense_.resize(dense_key_count, 0);
+      if (dense_.size() < dense_key_count) dense_ = ZeroedArray<std::uint64_t>(dense_key_count);
       if (++stamp_ == 0) {  // the stamp wrapped: old slots could alias, so clear once every 2^32 queries
-        std::fill(dense_.begin(), dense_.end(), 0);
+        dense_ = ZeroedArray<std::uint64_t>(dense_.size());
         stamp_ = 1;
       }
       return;
@@ -92,7 +96,7 @@ class NodeIndex {
   }
 
   bool dense_mode_ = false;
-  std::vector<std::uint64_t> dense_;
+  ZeroedArray<std::uint64_t> dense_{0};
   std::uint32_t stamp_ = 0;
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> values_;
