@@ -39,10 +39,12 @@ CostToGoTable::CostToGoTable(int region, VerticalPolicy policy, const Eigen::Vec
     const LatticeSymmetry s = LatticeSymmetry::canonicalising(d);
     canonical_[static_cast<std::size_t>(d.index())] = {s, slot_of(s.apply(d))};
   }
-  // A path that leaves the box of half-width H and comes back into the region costs at least
-  // (2(H + 1) - r) * min cell size; grow H until every region cost is below that.
+  // A path that leaves the box of half-widths H and comes back into the region costs at least
+  // min over axes of (2(H_a + 1) - r) S_a; grow H until every region cost is below that. The vertical
+  // half-width keeps pace in metres: with thin layers (a shallow mu_max) a cube would be mostly height.
   int h = 2 * radius_ + 2;
-  while (!compute(h)) h += radius_ + 2;
+  const double layers_per_cell = cell_size.x() / cell_size.z();
+  while (!compute({h, h, std::max(h, static_cast<int>(std::ceil(h * layers_per_cell)))})) h += radius_ + 2;
 }
 
 std::size_t CostToGoTable::entry(int slot, const Eigen::Vector3i& o, Direction26 arrival) const {
@@ -53,7 +55,7 @@ std::size_t CostToGoTable::entry(int slot, const Eigen::Vector3i& o, Direction26
          static_cast<std::size_t>(arrival.index());
 }
 
-bool CostToGoTable::compute(int half_width) {
+bool CostToGoTable::compute(const Eigen::Vector3i& half_width) {
   half_width_ = half_width;
   const SuccessorTable successors(policy_);
   std::array<bool, Direction26::kCount> arrivable{};
@@ -63,13 +65,15 @@ bool CostToGoTable::compute(int half_width) {
   const int targets = region_ * region_ * region_ * targets_per_cell;
 
   // Box states are cell * 26 + direction, cells with x fastest.
-  const int w = 2 * half_width + 1;
+  const Eigen::Vector3i w(2 * half_width.x() + 1, 2 * half_width.y() + 1, 2 * half_width.z() + 1);
   const auto cell_of = [&](const Eigen::Vector3i& o) {
-    return ((o.z() + half_width) * w + (o.y() + half_width)) * w + (o.x() + half_width);
+    return ((o.z() + half_width.z()) * w.y() + (o.y() + half_width.y())) * w.x() + (o.x() + half_width.x());
   };
   const auto offset_of = [&](int cell) {
-    return Eigen::Vector3i(cell % w - half_width, (cell / w) % w - half_width, cell / (w * w) - half_width);
+    return Eigen::Vector3i(cell % w.x() - half_width.x(), (cell / w.x()) % w.y() - half_width.y(),
+                           cell / (w.x() * w.y()) - half_width.z());
   };
+  const auto inside = [&](const Eigen::Vector3i& o) { return (o.cwiseAbs().array() <= half_width.array()).all(); };
   // Per parent direction, its moves as (state delta, cost): the inner loop does no geometry.
   struct Move {
     std::int64_t delta;
@@ -79,7 +83,7 @@ bool CostToGoTable::compute(int half_width) {
   double min_move = std::numeric_limits<double>::infinity();
   for (const Direction26 p : Direction26::all())
     for (const Direction26 d : successors.of(p)) {
-      const std::int64_t cell_delta = (std::int64_t{d.dz()} * w + d.dy()) * w + d.dx();
+      const std::int64_t cell_delta = (std::int64_t{d.dz()} * w.y() + d.dy()) * w.x() + d.dx();
       moves[static_cast<std::size_t>(p.index())].push_back(
           {cell_delta * Direction26::kCount + d.index() - p.index(), metres(d.offset())});
       min_move = std::min(min_move, metres(d.offset()));
@@ -93,7 +97,7 @@ bool CostToGoTable::compute(int half_width) {
     std::uint32_t state;
   };
   std::vector<std::vector<Entry>> buckets;
-  std::vector<double> dist(static_cast<std::size_t>(w) * w * w * Direction26::kCount);
+  std::vector<double> dist(static_cast<std::size_t>(w.prod()) * Direction26::kCount);
   const auto per_slot = static_cast<std::size_t>(region_ * region_ * region_) * Direction26::kCount;
   costs_.assign(per_slot * kFirstOctant.size(), kInf);
   double worst = 0.0;
@@ -126,11 +130,11 @@ bool CostToGoTable::compute(int half_width) {
             worst = std::max(worst, e.cost);
           }
         }
-        if (reach == half_width) {  // on the box's face: some moves would leave it
+        if ((o.cwiseAbs().array() == half_width.array()).any()) {  // on the box's face: some moves would leave it
           touched_boundary = true;
           for (const Direction26 d : successors.of(Direction26::from_index(dir))) {
             const Eigen::Vector3i next = o + d.offset();
-            if (next.cwiseAbs().maxCoeff() > half_width) continue;
+            if (!inside(next)) continue;
             const double c = e.cost + metres(d.offset());
             const auto s = static_cast<std::uint32_t>(cell_of(next) * Direction26::kCount + d.index());
             if (c < dist[s]) {
@@ -153,7 +157,8 @@ bool CostToGoTable::compute(int half_width) {
     // Targets left unsettled are unreachable only if the box never got in the way.
     if (settled < targets && touched_boundary) return false;
   }
-  const double bound = (2.0 * (half_width + 1) - radius_) * cell_size_.minCoeff();
+  const double bound =
+      ((2.0 * (half_width.cast<double>().array() + 1.0) - radius_) * cell_size_.array()).minCoeff();
   if (worst > bound) return false;
 
   const auto by_cost = [](const ShellCell& x, const ShellCell& y) { return x.cost < y.cost; };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <queue>
 
 namespace slalom::planning {
@@ -53,13 +54,15 @@ class FreeLatticeDijkstra {
   std::vector<double> dist_;
 };
 
-void expect_table_equals_dijkstra(int region, VerticalPolicy policy, const std::vector<Direction26>& starts) {
-  const Eigen::Vector3d cell = lattice_cell_size(AircraftLimits{}, policy);
+// `margin`: how far the reference Dijkstra's box reaches beyond the region, in cells.
+void expect_table_equals_dijkstra(int region, VerticalPolicy policy, const std::vector<Direction26>& starts,
+                                  const AircraftLimits& limits = {}, int margin = 5) {
+  const Eigen::Vector3d cell = lattice_cell_size(limits, policy);
   const CostToGoTable table(region, policy, cell);
   const int r = table.radius();
   for (const Direction26 start : starts) {
     if (!can_start_with(start, policy)) continue;
-    const FreeLatticeDijkstra truth(r + 5, policy, cell, start);
+    const FreeLatticeDijkstra truth(r + margin, policy, cell, start);
     for (int z = -r; z <= r; ++z)
       for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x)
@@ -85,6 +88,18 @@ TEST(CostToGoTable, EqualsDijkstraInsideTheRegionForEveryStartDirection) {
                                          Direction26(1, 0, -1), Direction26(-1, -1, 1), Direction26(0, 0, -1)};
   expect_table_equals_dijkstra(5, VerticalPolicy::alternating, some);
   expect_table_equals_dijkstra(5, VerticalPolicy::looping, some);
+}
+
+// The F-16's mu_max of 10 degrees: layers 2.2 m high in 12.7 m cells. The table's box is grown
+// vertically in step with the metres (CostToGoTable's constructor); a large cubic reference box agrees.
+TEST(CostToGoTable, EqualsDijkstraWithThinLayers) {
+  AircraftLimits shallow;
+  shallow.max_climb = 10.0 * std::numbers::pi / 180.0;
+  const std::vector<Direction26> some = {Direction26(1, 0, 0), Direction26(1, 1, 1), Direction26(0, -1, -1)};
+  expect_table_equals_dijkstra(5, VerticalPolicy::successive, some, shallow, 14);
+  expect_table_equals_dijkstra(5, VerticalPolicy::alternating, some, shallow, 14);
+  const CostToGoTable table(5, VerticalPolicy::successive, lattice_cell_size(shallow, VerticalPolicy::successive));
+  EXPECT_GT(table.search_half_widths().z(), 4 * table.search_half_widths().x());
 }
 
 TEST(CostToGoTable, KnownValues) {

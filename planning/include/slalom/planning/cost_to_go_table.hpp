@@ -64,8 +64,8 @@ class CostToGoTable {
 
   double lattice_metres(const Eigen::Vector3i& cells) const { return planning::lattice_metres(cells, cell_size_); }
 
-  // The half-width of the box the Dijkstra ran in (it is grown until it provably does not bind).
-  int search_half_width() const { return half_width_; }
+  // The half-widths of the box the Dijkstra ran in (grown until it provably does not bind).
+  const Eigen::Vector3i& search_half_widths() const { return half_width_; }
 
  private:
   struct Canonical {
@@ -79,7 +79,7 @@ class CostToGoTable {
 
   std::size_t entry(int slot, const Eigen::Vector3i& offset, Direction26 arrival) const;
   double shell_bound(const std::vector<ShellCell>& shell, const Eigen::Vector3i& offset) const;
-  bool compute(int half_width);
+  bool compute(const Eigen::Vector3i& half_width);
   double metres(const Eigen::Vector3i& cells) const {
     return cells.cast<double>().cwiseProduct(cell_size_).norm();
   }
@@ -87,7 +87,7 @@ class CostToGoTable {
   int radius_;
   VerticalPolicy policy_;
   Eigen::Vector3d cell_size_;
-  int half_width_ = 0;
+  Eigen::Vector3i half_width_ = Eigen::Vector3i::Zero();
   std::array<Canonical, Direction26::kCount> canonical_{};
   std::vector<double> costs_;                       // [slot][offset][arrival]
   std::array<std::vector<ShellCell>, 5> leave_shell_{};   // per start slot: cost to s; sorted by cost
