@@ -12,8 +12,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace slalom::scene {
 
@@ -32,7 +35,14 @@ planning::AircraftLimits aircraft_limits(const AircraftSpec& spec) {
 
 planning::AircraftLimits flown_limits(const AircraftSpec& spec) {
   if (spec.model != "f16" || !(spec.speed > 0.0)) return aircraft_limits(spec);
-  return planning::f16::f16_limits(planning::f16::F16ModelConfig{}, spec.speed);
+  // The measurement flies the model for several milliseconds, and the editor's checks ask on every
+  // change (a gate drag): the last speed's limits are kept.
+  static std::mutex mutex;
+  static std::optional<std::pair<double, planning::AircraftLimits>> last;
+  const std::lock_guard lock(mutex);
+  if (!last || last->first != spec.speed)
+    last.emplace(spec.speed, planning::f16::f16_limits(planning::f16::F16ModelConfig{}, spec.speed));
+  return last->second;
 }
 
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec) {
