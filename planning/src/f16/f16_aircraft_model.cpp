@@ -10,7 +10,6 @@ namespace {
 
 constexpr double kSamplePeriod = 0.05;  // s
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kMetresPerFoot = 0.3048;
 // The throttle a steady descent must leave the speed loop to cut (about 2 degrees of flight-path angle).
 constexpr double kDescentThrottleMargin = 0.04;
 
@@ -62,9 +61,9 @@ double measure_vertical(F16Flight flight, double speed, double direction) {
 // with at least kDescentThrottleMargin of throttle. Steeper, idle thrust cannot hold the speed.
 double steepest_steady_descent(const F16ModelConfig& config, double speed) {
   TrimCondition condition;
-  condition.vt_fps = speed / (config.length_scale * kMetresPerFoot);
+  condition.vt_fps = speed * config.feet_per_model_metre();
   condition.altitude_ft = config.air_data_altitude_ft;
-  condition.parameters = {config.xcg, config.air_data_altitude_ft};
+  condition.parameters = config.parameters();
   double steepest = 0.0;
   for (double deg = 1.0; deg * kDegToRad <= config.autopilot.max_climb + 1e-12; deg += 1.0) {
     condition.gamma = -deg * kDegToRad;

@@ -8,25 +8,17 @@
 #include <numbers>
 
 namespace slalom::planning::f16 {
-namespace {
-
-constexpr double kMetresPerFoot = 0.3048;
-
-}  // namespace
-
 F16Flight::F16Flight(const F16ModelConfig& config) : config_(config), autopilot_(config.autopilot) {}
-
-Parameters F16Flight::parameters() const { return {config_.xcg, config_.air_data_altitude_ft}; }
 
 void F16Flight::reset(const AircraftState& state) {
   assert(state.speed > 0.0);
-  const double to_feet = 1.0 / (config_.length_scale * kMetresPerFoot);
+  const double to_feet = config_.feet_per_model_metre();
   const AutopilotLimits& limits = config_.autopilot;
   TrimCondition condition;
   condition.vt_fps = state.speed * to_feet;
   condition.altitude_ft = config_.air_data_altitude_ft;
   condition.gamma = std::clamp(state.pitch, -limits.max_climb, limits.max_climb);
-  condition.parameters = parameters();
+  condition.parameters = config_.parameters();
   const double max_bank = bank_limit(limits, condition.gamma);
   const TrimResult trimmed = trim_banked(condition, std::clamp(state.roll, -max_bank, max_bank));
 
@@ -45,7 +37,7 @@ void F16Flight::reset(const AircraftState& state) {
 }
 
 AircraftState F16Flight::state() const {
-  const double to_model = config_.length_scale * kMetresPerFoot;
+  const double to_model = 1.0 / config_.feet_per_model_metre();
   const Eigen::Vector3d velocity = navigation_velocity(x_);  // north, east, up
   AircraftState s;
   s.position = Eigen::Vector3d(x_[kEast], x_[kNorth], x_[kAltitude]) * to_model;
@@ -58,13 +50,12 @@ AircraftState F16Flight::state() const {
 }
 
 double F16Flight::normal_load_factor() const {
-  return derivatives(x_, controls_, parameters()).normal_load_factor;
+  return derivatives(x_, controls_, config_.parameters()).normal_load_factor;
 }
 
 void F16Flight::advance(const GuidanceCommand& command, double dt) {
-  const Parameters p = parameters();
-  const AutopilotCommand full_scale{command.roll, command.pitch,
-                                    command.speed / (config_.length_scale * kMetresPerFoot)};
+  const Parameters p = config_.parameters();
+  const AutopilotCommand full_scale{command.roll, command.pitch, command.speed * config_.feet_per_model_metre()};
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / config_.integration_step - 1e-9)));
   const double h = dt / steps;
   for (int i = 0; i < steps; ++i) {

@@ -18,6 +18,11 @@ struct F16ModelConfig {
   double air_data_altitude_ft = 0.0;
   double integration_step = 0.02;  // s: RK4 step, and the autopilot's control period
   AutopilotLimits autopilot;
+
+  // Full-scale feet (or ft/s) per model metre (or m/s).
+  double feet_per_model_metre() const { return 1.0 / (length_scale * 0.3048); }
+  // What the dynamics and the trim read: this c.g. and the one air-data altitude.
+  Parameters parameters() const { return {xcg, air_data_altitude_ft}; }
 };
 
 // The full-scale F-16 under its autopilot, read and commanded in model (scaled, ENU) terms.
@@ -39,8 +44,6 @@ class F16Flight {
   double normal_load_factor() const;
 
  private:
-  Parameters parameters() const;
-
   F16ModelConfig config_;
   Autopilot autopilot_;
   StateVector x_ = StateVector::Zero();
