@@ -90,7 +90,7 @@ void check_measured_pitch(const Course& c, const planning::AircraftLimits& limit
 
 std::vector<Problem> check_flyability(const Course& c) {
   std::vector<Problem> out;
-  const planning::AircraftLimits limits = flown_limits(c.aircraft);
+  const planning::AircraftLimits limits = flown_limits(c.aircraft.model, c.aircraft);
   std::string from_name = "start";
   Eigen::Vector3d from = c.start.position;
   double from_yaw_deg = c.start.yaw_deg;

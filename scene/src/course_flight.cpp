@@ -33,8 +33,8 @@ planning::AircraftLimits aircraft_limits(const AircraftSpec& spec) {
           .max_climb = spec.max_climb_deg * kDegToRad};
 }
 
-planning::AircraftLimits flown_limits(const AircraftSpec& spec) {
-  if (spec.model != "f16" || !(spec.speed > 0.0)) return aircraft_limits(spec);
+planning::AircraftLimits flown_limits(const std::string& model, const AircraftSpec& spec) {
+  if (model != "f16" || !(spec.speed > 0.0)) return aircraft_limits(spec);
   // The measurement flies the model for several milliseconds, and the editor's checks ask on every
   // change (a gate drag): the last speed's limits are kept.
   static std::mutex mutex;
@@ -48,7 +48,8 @@ planning::AircraftLimits flown_limits(const AircraftSpec& spec) {
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec) {
   if (model == "point-mass") return std::make_unique<planning::PointMassModel>(aircraft_limits(spec));
   // The paper's 1/100 F-16 flies at the course's speed; its limits are measured, not taken from the file.
-  if (model == "f16") return std::make_unique<planning::f16::F16AircraftModel>(planning::f16::F16ModelConfig{}, spec.speed);
+  if (model == "f16")
+    return std::make_unique<planning::f16::F16AircraftModel>(planning::f16::F16ModelConfig{}, flown_limits(model, spec));
   throw std::invalid_argument("aircraft.model: unknown model '" + model + "' (expected point-mass or f16)");
 }
 

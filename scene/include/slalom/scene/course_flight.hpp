@@ -39,10 +39,9 @@ struct CourseFlight {
 
 // The aircraft block's limits, as the point-mass model flies them.
 planning::AircraftLimits aircraft_limits(const AircraftSpec& spec);
-// The limits the model named in the block flies: the block's for point-mass, measured for f16 (at the
-// block's speed; the last speed's measurement is kept). A block with a non-positive speed gets
-// aircraft_limits().
-planning::AircraftLimits flown_limits(const AircraftSpec& spec);
+// The limits `model` flies: the block's for point-mass, measured for f16 (at the block's speed; the
+// last speed's measurement is kept). A block with a non-positive speed gets aircraft_limits().
+planning::AircraftLimits flown_limits(const std::string& model, const AircraftSpec& spec);
 // The dynamics model named by `model` ("point-mass" | "f16"); std::invalid_argument for another name.
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec);
 planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning::runtime::SensedWorld& world);
