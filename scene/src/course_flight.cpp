@@ -1,5 +1,6 @@
 #include "slalom/scene/course_flight.hpp"
 
+#include "slalom/scene/course_validation.hpp"
 #include "slalom/scene/sensed_environment.hpp"
 
 #include "slalom/planning/f16/f16_aircraft_model.hpp"
@@ -48,8 +49,15 @@ planning::AircraftLimits flown_limits(const std::string& model, const AircraftSp
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec) {
   if (model == "point-mass") return std::make_unique<planning::PointMassModel>(aircraft_limits(spec));
   // The paper's 1/100 F-16 flies at the course's speed; its limits are measured, not taken from the file.
-  if (model == "f16")
-    return std::make_unique<planning::f16::F16AircraftModel>(planning::f16::F16ModelConfig{}, flown_limits(model, spec));
+  if (model == "f16") {
+    const planning::AircraftLimits limits = flown_limits(model, spec);
+    // Far from the book's speeds (hundreds of ft/s) the model neither trims nor turns steadily.
+    const auto usable = [](double v) { return std::isfinite(v) && v > 0.0; };
+    if (!usable(limits.min_turn_radius) || !usable(limits.min_vertical_turn_radius) || !usable(limits.max_climb))
+      throw std::invalid_argument("aircraft.speed: the f16 model has no steady flight envelope at " +
+                                  format_number(spec.speed) + " m/s (it is measured flying near 2 m/s)");
+    return std::make_unique<planning::f16::F16AircraftModel>(planning::f16::F16ModelConfig{}, limits);
+  }
   throw std::invalid_argument("aircraft.model: unknown model '" + model + "' (expected point-mass or f16)");
 }
 

@@ -61,4 +61,22 @@ TEST(CliPlan, BadInputExitsTwo) {
   EXPECT_EQ(run("plan " + good + " --out " + (dir / "o").string() + " --region 8"), 2);
 }
 
+// The F-16 is measured near the book's speeds; at 0.3 m/s (98 ft/s) it has no steady envelope, and the
+// message names the field instead of the planner tripping over NaN limits.
+TEST(CliPlan, AnF16TooSlowToFlyIsBadInputNamingTheSpeed) {
+  const fs::path dir = fs::temp_directory_path() / "slalom-cli-plan-slow-f16";
+  fs::create_directories(dir);
+  auto load = slalom::scene::load_course(fs::path(SLALOM_SOURCE_DIR) / "assets/courses/default.course.json");
+  ASSERT_TRUE(load.ok()) << load.message();
+  load.course->aircraft.speed = 0.3;
+  load.course->aircraft.model = "f16";
+  slalom::scene::save_course(*load.course, dir / "slow.course.json");
+  const auto result = slalom::test::run_command(std::string(SLALOM_CLI) + " plan " +
+                                                (dir / "slow.course.json").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("slow.course.json: aircraft.speed: the f16 model has no steady flight envelope at 0.3 m/s"),
+            std::string::npos)
+      << result.output;
+}
+
 }  // namespace
