@@ -13,8 +13,14 @@ endif()
 option(SLALOM_BUILD_UI "Build ui/, the GUI and the render/bench executables" ON)
 option(SLALOM_BUILD_TESTS "Build the tests" ON)
 option(SLALOM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Warnings stop the build only where we control the compiler (scripts/test.sh, CI): a user's newer GCC may
+# warn where ours does not.
+option(SLALOM_WERROR "Treat compiler warnings as errors" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SLALOM_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(SLALOM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -1,13 +1,34 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages Slalom Studio builds and tests with; does nothing when all are present.
+# Installs the Debian 12 packages Slalom Studio needs; does nothing when all are present.
+#   bash scripts/deps.sh          what building and running the programs needs (scripts/run.sh)
+#   bash scripts/deps.sh --test   that, and what the tests need (scripts/test.sh, CI)
+#
+# Programs the tests run, and where each comes from (keep this list whole when a test starts another):
+#   slalom, slalom-bench      built by the project
+#   xvfb-run                  xvfb (with xauth): the GUI tests and ctest under a virtual display
+#   node                      nodejs + npm: tests/tools/node reads our glTF (gltf-validator) and KML (togeojson)
+#   sh, env, cmake, ctest     the base system and cmake
 set -euo pipefail
+case "${1:-}" in
+  "") with_tests=0 ;;
+  --test) with_tests=1 ;;
+  *) echo "usage: scripts/deps.sh [--test]" >&2; exit 2 ;;
+esac
+
 packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
-  libxkbcommon-dev libeigen3-dev libassimp-dev zlib1g-dev liboctomap-dev libdynamicedt3d-dev nlohmann-json3-dev
-  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  libxkbcommon-dev libeigen3-dev libassimp-dev zlib1g-dev liboctomap-dev nlohmann-json3-dev
 )
+if ((with_tests)); then
+  # OMPL is the tests' and benchmarks' reference planner, never linked by the product.
+  packages+=(
+    libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+    libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  )
+  command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -19,13 +40,10 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The export tests read our glTF and KML with the standard JavaScript readers in tests/tools/node.
-if ! command -v node >/dev/null 2>&1; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends nodejs npm
-fi
-node_tools="$(dirname "$0")/../tests/tools/node"
-if [ ! -d "$node_tools/node_modules" ]; then
-  (cd "$node_tools" && npm ci --no-audit --no-fund --loglevel=error)
+if ((with_tests)); then
+  node_tools="$(dirname "$0")/../tests/tools/node"
+  # npm records what it installed in node_modules/.package-lock.json: reinstall when the lock file is newer.
+  if [ ! -f "$node_tools/node_modules/.package-lock.json" ] || [ "$node_tools/package-lock.json" -nt "$node_tools/node_modules/.package-lock.json" ]; then
+    (cd "$node_tools" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
 fi

@@ -3,8 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
-# -O2: GCC 12 at -O3 raises a false -Wrestrict inside libstdc++ (GCC PR 105329), which -Werror stops on.
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" -DSLALOM_BUILD_TESTS=OFF >/dev/null
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DSLALOM_BUILD_TESTS=OFF >/dev/null
 cmake --build build/release --target slalom slalom-studio
 course=assets/courses/default.course.json
 out=out/default

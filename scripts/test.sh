@@ -3,11 +3,12 @@
 # under AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh
+bash scripts/deps.sh --test
 jobs=$(nproc)
 
 # RelWithDebInfo without the debug info: keeps the clean 2-core CI build short.
-opt=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG")
+# -O2: GCC 12 at -O3 raises a false -Wrestrict inside libstdc++ (GCC PR 105329), which -Werror stops on.
+opt=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" -DSLALOM_WERROR=ON)
 cmake -S . -B build/test -G Ninja "${opt[@]}" >/dev/null
 cmake --build build/test -j "$jobs"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/test --output-on-failure -j "$jobs"

@@ -31,7 +31,9 @@ endif()
 
 slalom_library_tests(planning slalom_planning slalom_ompl_reference)
 slalom_library_tests(scene slalom_scene)
-slalom_library_tests(app slalom_scene)
+# The CLI tests decode the PNGs `slalom render` writes with zlib (tests/support/png_image.hpp).
+find_package(ZLIB REQUIRED)
+slalom_library_tests(app slalom_scene ZLIB::ZLIB)
 if(SLALOM_BUILD_UI)
   slalom_library_tests(ui slalom_ui)
   add_subdirectory(bench)

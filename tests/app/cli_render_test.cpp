@@ -1,8 +1,8 @@
+#include "../support/png_image.hpp"
 #include "../support/run_command.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -37,20 +37,12 @@ TEST_F(CliRender, WritesAPngOfTheRequestedSizeWithoutDisplay) {
   const fs::path out = dir_ / "top.png";
   const auto r = run_without_display(render_default() + " --out " + out.string() + " --size 320x200 --view top");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // The PNG header: signature, then the IHDR chunk with big-endian width and height.
-  std::ifstream png(out, std::ios::binary);
-  unsigned char header[24] = {};
-  png.read(reinterpret_cast<char*>(header), sizeof header);
-  ASSERT_EQ(std::string(reinterpret_cast<char*>(header) + 1, 3), "PNG");
-  const auto be32 = [&](int at) { return header[at] << 24 | header[at + 1] << 16 | header[at + 2] << 8 | header[at + 3]; };
-  EXPECT_EQ(be32(16), 320);
-  EXPECT_EQ(be32(20), 200);
-  // Real content: many distinct colours (ImageMagick counts them), not a cleared frame.
-  FILE* count = popen(("convert " + out.string() + " -format %k info:").c_str(), "r");
-  int colours = 0;
-  ASSERT_EQ(std::fscanf(count, "%d", &colours), 1);
-  pclose(count);
-  EXPECT_GT(colours, 50);
+  const auto png = slalom::test::read_png(out);
+  ASSERT_TRUE(png) << out << " is not an 8-bit PNG";
+  EXPECT_EQ(png->width, 320);
+  EXPECT_EQ(png->height, 200);
+  // Real content: many distinct colours, not a cleared frame.
+  EXPECT_GT(slalom::test::distinct_colours(*png), 50u);
 }
 
 TEST_F(CliRender, BadSizeIsAUsageError) {
