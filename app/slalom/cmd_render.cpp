@@ -4,12 +4,12 @@
 #include "command.hpp"
 #include "course_job.hpp"
 
-#include "slalom/ui/global_search_recording.hpp"
-#include "slalom/ui/lattice_inspector.hpp"
-#include "slalom/ui/local_search_recording.hpp"
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/search_debugger.hpp"
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/global_search_recording.hpp"
+#include "slalom/ui/debugger/lattice_inspector.hpp"
+#include "slalom/ui/debugger/local_search_recording.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/debugger/search_debugger.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "slalom/scene/environment.hpp"
 

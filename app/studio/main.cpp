@@ -1,5 +1,5 @@
-#include "slalom/ui/flight_plan_job.hpp"
-#include "slalom/ui/main_window.hpp"
+#include "slalom/ui/editor/flight_plan_job.hpp"
+#include "slalom/ui/editor/main_window.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -5,11 +5,11 @@
 #include "bench.hpp"
 
 #include "../ui/debugger_fixtures.hpp"
-#include "slalom/ui/local_search_recording.hpp"
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/renderer.hpp"
-#include "slalom/ui/trace_player.hpp"
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/local_search_recording.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/render/renderer.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_flight.hpp"

@@ -4,8 +4,8 @@
 #include "bench.hpp"
 
 #include "slalom/scene/course_io.hpp"
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include <charconv>
 #include <cstdio>

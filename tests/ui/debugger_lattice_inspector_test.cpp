@@ -1,4 +1,4 @@
-#include "slalom/ui/lattice_inspector_dock.hpp"
+#include "slalom/ui/debugger/lattice_inspector_dock.hpp"
 
 #include "editor_test_support.hpp"
 

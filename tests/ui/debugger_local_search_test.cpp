@@ -1,8 +1,8 @@
-#include "slalom/ui/local_search_debugger.hpp"
+#include "slalom/ui/debugger/local_search_debugger.hpp"
 
 #include "editor_test_support.hpp"
 
-#include "slalom/ui/search_controls.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
 
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_flight.hpp"

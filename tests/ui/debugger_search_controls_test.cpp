@@ -1,8 +1,8 @@
-#include "slalom/ui/search_controls.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
 
 #include "editor_test_support.hpp"
 
-#include "slalom/ui/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
 
 #include <QSlider>
 

@@ -1,9 +1,9 @@
-#include "slalom/ui/search_debugger.hpp"
+#include "slalom/ui/debugger/search_debugger.hpp"
 
 #include "editor_test_support.hpp"
 
-#include "slalom/ui/search_controls.hpp"
-#include "slalom/ui/table_one_chart.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
+#include "slalom/ui/debugger/table_one_chart.hpp"
 
 #include <QBarSeries>
 #include <QBarSet>

@@ -1,5 +1,5 @@
-#include "slalom/ui/trace_player.hpp"
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "debugger_fixtures.hpp"
 

@@ -12,7 +12,7 @@
 #include <QTimer>
 
 #include "slalom/scene/course_io.hpp"
-#include "slalom/ui/flight_plan_job.hpp"
+#include "slalom/ui/editor/flight_plan_job.hpp"
 
 namespace slalom::ui {
 namespace {

@@ -6,11 +6,11 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 
-#include "slalom/ui/course_settings_dialog.hpp"
-#include "slalom/ui/gate_list.hpp"
-#include "slalom/ui/problems_panel.hpp"
-#include "slalom/ui/property_panel.hpp"
-#include "slalom/ui/undo_adapter.hpp"
+#include "slalom/ui/editor/course_settings_dialog.hpp"
+#include "slalom/ui/editor/gate_list.hpp"
+#include "slalom/ui/editor/problems_panel.hpp"
+#include "slalom/ui/editor/property_panel.hpp"
+#include "slalom/ui/editor/undo_adapter.hpp"
 
 namespace slalom::ui {
 namespace {

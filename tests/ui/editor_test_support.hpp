@@ -10,8 +10,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
-#include "slalom/ui/main_window.hpp"
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/editor/main_window.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,10 +11,10 @@
 #include <QMenuBar>
 
 #include "slalom/scene/course_io.hpp"
-#include "slalom/ui/autosave.hpp"
-#include "slalom/ui/gate_list.hpp"
-#include "slalom/ui/property_panel.hpp"
-#include "slalom/ui/tools.hpp"
+#include "slalom/ui/editor/autosave.hpp"
+#include "slalom/ui/editor/gate_list.hpp"
+#include "slalom/ui/editor/property_panel.hpp"
+#include "slalom/ui/editor/tools.hpp"
 
 #include <atomic>
 #include <thread>

@@ -1,6 +1,6 @@
 #include "slalom/scene/mesh_import.hpp"
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include <QImage>
 

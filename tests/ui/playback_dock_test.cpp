@@ -1,8 +1,8 @@
-#include "slalom/ui/playback_dock.hpp"
+#include "slalom/ui/playback/playback_dock.hpp"
 
 #include "editor_test_support.hpp"
-#include "slalom/ui/flight_overlays.hpp"
-#include "slalom/ui/playback_timeline.hpp"
+#include "slalom/ui/playback/flight_overlays.hpp"
+#include "slalom/ui/playback/playback_timeline.hpp"
 
 #include <QTimer>
 

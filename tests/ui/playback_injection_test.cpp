@@ -1,6 +1,6 @@
-#include "slalom/ui/flight_overlays.hpp"
-#include "slalom/ui/flight_session.hpp"
-#include "slalom/ui/flight_worker.hpp"
+#include "slalom/ui/playback/flight_overlays.hpp"
+#include "slalom/ui/playback/flight_session.hpp"
+#include "slalom/ui/playback/flight_worker.hpp"
 
 #include "playback_fixtures.hpp"
 

@@ -1,4 +1,4 @@
-#include "slalom/ui/playback.hpp"
+#include "slalom/ui/playback/playback.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "render_fixtures.hpp"
 
-#include "slalom/ui/camera.hpp"
-#include "slalom/ui/picking.hpp"
+#include "slalom/ui/render/camera.hpp"
+#include "slalom/ui/render/picking.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "render_fixtures.hpp"
 
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include <gtest/gtest.h>
 

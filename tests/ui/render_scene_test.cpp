@@ -1,8 +1,8 @@
 #include "render_fixtures.hpp"
 
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/picking.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
+#include "slalom/ui/render/picking.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "render_fixtures.hpp"
 
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -1,4 +1,4 @@
-#include "slalom/ui/global_search_recording.hpp"
+#include "slalom/ui/debugger/global_search_recording.hpp"
 
 #include <chrono>
 

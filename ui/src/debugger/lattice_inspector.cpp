@@ -1,6 +1,6 @@
-#include "slalom/ui/lattice_inspector.hpp"
+#include "slalom/ui/debugger/lattice_inspector.hpp"
 
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "slalom/planning/lattice_successors.hpp"
 

@@ -1,7 +1,7 @@
-#include "slalom/ui/lattice_inspector_dock.hpp"
+#include "slalom/ui/debugger/lattice_inspector_dock.hpp"
 
-#include "slalom/ui/trace_player_overlays.hpp"
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 

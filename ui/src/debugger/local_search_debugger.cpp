@@ -1,6 +1,6 @@
-#include "slalom/ui/local_search_debugger.hpp"
+#include "slalom/ui/debugger/local_search_debugger.hpp"
 
-#include "slalom/ui/search_controls.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 

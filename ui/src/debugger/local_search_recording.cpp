@@ -1,6 +1,6 @@
-#include "slalom/ui/local_search_recording.hpp"
+#include "slalom/ui/debugger/local_search_recording.hpp"
 
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "slalom/planning/dubins_airplane.hpp"
 

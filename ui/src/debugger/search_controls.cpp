@@ -1,6 +1,6 @@
-#include "slalom/ui/search_controls.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
 
-#include "slalom/ui/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
 
 #include <QHBoxLayout>
 #include <QPushButton>

@@ -1,8 +1,8 @@
-#include "slalom/ui/search_debugger.hpp"
+#include "slalom/ui/debugger/search_debugger.hpp"
 
-#include "slalom/ui/global_search_recording.hpp"
-#include "slalom/ui/search_controls.hpp"
-#include "slalom/ui/table_one_chart.hpp"
+#include "slalom/ui/debugger/global_search_recording.hpp"
+#include "slalom/ui/debugger/search_controls.hpp"
+#include "slalom/ui/debugger/table_one_chart.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>

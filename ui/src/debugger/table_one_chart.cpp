@@ -1,4 +1,4 @@
-#include "slalom/ui/table_one_chart.hpp"
+#include "slalom/ui/debugger/table_one_chart.hpp"
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>

@@ -1,4 +1,4 @@
-#include "slalom/ui/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "slalom/ui/autosave.hpp"
+#include "slalom/ui/editor/autosave.hpp"
 
 #include "slalom/scene/course_io.hpp"
 

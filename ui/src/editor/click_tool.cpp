@@ -1,4 +1,4 @@
-#include "slalom/ui/click_tool.hpp"
+#include "slalom/ui/editor/click_tool.hpp"
 
 #include <QMouseEvent>
 

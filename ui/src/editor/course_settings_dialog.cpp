@@ -1,4 +1,4 @@
-#include "slalom/ui/course_settings_dialog.hpp"
+#include "slalom/ui/editor/course_settings_dialog.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -1,4 +1,4 @@
-#include "slalom/ui/flight_plan_job.hpp"
+#include "slalom/ui/editor/flight_plan_job.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 

@@ -1,4 +1,4 @@
-#include "slalom/ui/gate_list.hpp"
+#include "slalom/ui/editor/gate_list.hpp"
 
 #include <QSignalBlocker>
 

@@ -1,4 +1,4 @@
-#include "slalom/ui/plan_worker.hpp"
+#include "slalom/ui/editor/plan_worker.hpp"
 
 #include <QMetaObject>
 #include <QThread>

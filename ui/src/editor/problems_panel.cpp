@@ -1,4 +1,4 @@
-#include "slalom/ui/problems_panel.hpp"
+#include "slalom/ui/editor/problems_panel.hpp"
 
 #include "slalom/scene/commands.hpp"
 

@@ -1,4 +1,4 @@
-#include "slalom/ui/property_panel.hpp"
+#include "slalom/ui/editor/property_panel.hpp"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>

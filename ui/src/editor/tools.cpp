@@ -1,4 +1,4 @@
-#include "slalom/ui/tools.hpp"
+#include "slalom/ui/editor/tools.hpp"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

@@ -1,4 +1,4 @@
-#include "slalom/ui/undo_adapter.hpp"
+#include "slalom/ui/editor/undo_adapter.hpp"
 
 #include <QUndoCommand>
 

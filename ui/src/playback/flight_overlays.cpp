@@ -1,6 +1,6 @@
-#include "slalom/ui/flight_overlays.hpp"
+#include "slalom/ui/playback/flight_overlays.hpp"
 
-#include "slalom/ui/playback.hpp"
+#include "slalom/ui/playback/playback.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "slalom/ui/flight_session.hpp"
+#include "slalom/ui/playback/flight_session.hpp"
 
 #include "slalom/planning/primitive_generator.hpp"
 

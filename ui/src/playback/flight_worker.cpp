@@ -1,4 +1,4 @@
-#include "slalom/ui/flight_worker.hpp"
+#include "slalom/ui/playback/flight_worker.hpp"
 
 #include <chrono>
 

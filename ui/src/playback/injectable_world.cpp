@@ -1,4 +1,4 @@
-#include "slalom/ui/injectable_world.hpp"
+#include "slalom/ui/playback/injectable_world.hpp"
 
 #include "slalom/scene/shape_geometry.hpp"
 

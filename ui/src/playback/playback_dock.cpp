@@ -1,10 +1,10 @@
-#include "slalom/ui/playback_dock.hpp"
+#include "slalom/ui/playback/playback_dock.hpp"
 
 #include "slalom/scene/mesh_import.hpp"
-#include "slalom/ui/flight_overlays.hpp"
-#include "slalom/ui/playback.hpp"
-#include "slalom/ui/playback_timeline.hpp"
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/playback/flight_overlays.hpp"
+#include "slalom/ui/playback/playback.hpp"
+#include "slalom/ui/playback/playback_timeline.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>

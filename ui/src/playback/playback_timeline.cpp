@@ -1,4 +1,4 @@
-#include "slalom/ui/playback_timeline.hpp"
+#include "slalom/ui/playback/playback_timeline.hpp"
 
 #include <QMouseEvent>
 #include <QPainter>

@@ -1,4 +1,4 @@
-#include "slalom/ui/camera.hpp"
+#include "slalom/ui/render/camera.hpp"
 
 #include <algorithm>
 #include <cmath>

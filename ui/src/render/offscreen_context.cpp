@@ -1,6 +1,6 @@
-#include "slalom/ui/offscreen_context.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
 
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

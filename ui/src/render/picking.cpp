@@ -1,4 +1,4 @@
-#include "slalom/ui/picking.hpp"
+#include "slalom/ui/render/picking.hpp"
 
 #include <Eigen/Geometry>
 

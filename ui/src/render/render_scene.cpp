@@ -1,4 +1,4 @@
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include "slalom/scene/environment.hpp"
 #include "slalom/scene/octomap_io.hpp"

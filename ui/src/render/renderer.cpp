@@ -1,4 +1,4 @@
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include "shapes.hpp"
 #include "stroke_font.hpp"

@@ -2,7 +2,7 @@
 
 // Unit shapes the renderer places with a model matrix, as flat triangle lists with normals.
 
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <Eigen/Core>
 

@@ -4,7 +4,7 @@
 // the timeline markers of its planning calls, and the overlays of the moment. No Qt, no GL.
 
 #include "slalom/planning/runtime/flight_runtime.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 
 #include <QWidget>
 
-#include "slalom/ui/playback.hpp"
+#include "slalom/ui/playback/playback.hpp"
 
 #include <vector>
 

@@ -5,7 +5,7 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/course_flight.hpp"
-#include "slalom/ui/injectable_world.hpp"
+#include "slalom/ui/playback/injectable_world.hpp"
 
 #include "slalom/planning/primitive_table.hpp"
 #include "slalom/planning/runtime/flight_runtime.hpp"

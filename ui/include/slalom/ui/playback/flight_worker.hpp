@@ -3,7 +3,7 @@
 // Runs a FlightSession on its own thread, so planning never blocks the GUI: the view sets how far the
 // simulated flight may run and reads the latest snapshot. No Qt.
 
-#include "slalom/ui/flight_session.hpp"
+#include "slalom/ui/playback/flight_session.hpp"
 
 #include <atomic>
 #include <condition_variable>

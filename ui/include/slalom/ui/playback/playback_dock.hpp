@@ -5,8 +5,8 @@
 #include <QWidget>
 
 #include "slalom/scene/course.hpp"
-#include "slalom/ui/flight_worker.hpp"
-#include "slalom/ui/click_tool.hpp"
+#include "slalom/ui/playback/flight_worker.hpp"
+#include "slalom/ui/editor/click_tool.hpp"
 
 #include <functional>
 #include <memory>

@@ -8,8 +8,8 @@
 // Every member function needs the context that constructed the renderer to be current.
 
 #include "slalom/scene/item_ref.hpp"
-#include "slalom/ui/camera.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/camera.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <memory>
 #include <optional>

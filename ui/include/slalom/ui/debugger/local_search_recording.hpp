@@ -5,8 +5,8 @@
 // (the Dubins airplane length to the goal, dubins_airplane.hpp), and the overlays of any cursor. No Qt.
 
 #include "slalom/scene/course.hpp"
-#include "slalom/ui/render_scene.hpp"
-#include "slalom/ui/trace_player.hpp"
+#include "slalom/ui/render/render_scene.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
 
 #include "slalom/planning/local_search.hpp"
 

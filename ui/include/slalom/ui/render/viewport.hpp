@@ -6,8 +6,8 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/item_ref.hpp"
-#include "slalom/ui/camera.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/camera.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <Eigen/Core>
 #include <QOpenGLWidget>

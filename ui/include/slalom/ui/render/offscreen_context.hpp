@@ -3,8 +3,8 @@
 // Headless OpenGL: an EGL context on Mesa's surfaceless platform (no X server, no DISPLAY) with a
 // multisampled framebuffer object, and the course rendered through it to an image.
 
-#include "slalom/ui/camera.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/camera.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <QImage>
 

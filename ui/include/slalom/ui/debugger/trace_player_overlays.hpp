@@ -3,8 +3,8 @@
 // The replayed search state as viewport overlays: open and closed nodes as points coloured by f, g or h,
 // re-opened nodes ticked, the current node labelled, the search tree as segments and the path.
 
-#include "slalom/ui/render_scene.hpp"
-#include "slalom/ui/trace_player.hpp"
+#include "slalom/ui/render/render_scene.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
 
 #include <Eigen/Core>
 

@@ -5,8 +5,8 @@
 // geometry, shared by the Viewport and tests.
 
 #include "slalom/scene/item_ref.hpp"
-#include "slalom/ui/camera.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/camera.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include <optional>
 

@@ -5,7 +5,7 @@
 // the 1.5 Sx turning circle, the lattice connections around the cell, and a slice of the precomputed
 // cost-to-go table (planning/cost_to_go_table.hpp) as a heat map. No Qt, no GL.
 
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include "slalom/planning/aircraft_limits.hpp"
 #include "slalom/planning/cost_to_go_table.hpp"

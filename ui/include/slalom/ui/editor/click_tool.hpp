@@ -1,6 +1,6 @@
 #pragma once
 
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <QPointF>
 

@@ -7,7 +7,7 @@
 
 #include "slalom/scene/document.hpp"
 #include "slalom/scene/mission_export.hpp"
-#include "slalom/ui/plan_worker.hpp"
+#include "slalom/ui/editor/plan_worker.hpp"
 
 #include <functional>
 #include <memory>

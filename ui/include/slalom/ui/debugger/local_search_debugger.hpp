@@ -5,9 +5,9 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/environment.hpp"
-#include "slalom/ui/click_tool.hpp"
-#include "slalom/ui/local_search_recording.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/editor/click_tool.hpp"
+#include "slalom/ui/debugger/local_search_recording.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 #include "slalom/planning/primitive_table.hpp"
 

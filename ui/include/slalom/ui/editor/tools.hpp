@@ -1,7 +1,7 @@
 #pragma once
 
 #include "slalom/scene/document.hpp"
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <Eigen/Core>
 #include <QPointF>

@@ -1,7 +1,7 @@
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
-#include "slalom/ui/picking.hpp"
-#include "slalom/ui/renderer.hpp"
+#include "slalom/ui/render/picking.hpp"
+#include "slalom/ui/render/renderer.hpp"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

@@ -5,8 +5,8 @@
 // emergency plan, and the unknown obstacles: ghosted until sensed, outlined red once the runtime knows them.
 
 #include "slalom/scene/course.hpp"
-#include "slalom/ui/flight_session.hpp"
-#include "slalom/ui/render_scene.hpp"
+#include "slalom/ui/playback/flight_session.hpp"
+#include "slalom/ui/render/render_scene.hpp"
 
 namespace slalom::ui {
 

@@ -5,8 +5,8 @@
 #include <QWidget>
 
 #include "slalom/scene/course.hpp"
-#include "slalom/ui/click_tool.hpp"
-#include "slalom/ui/lattice_inspector.hpp"
+#include "slalom/ui/editor/click_tool.hpp"
+#include "slalom/ui/debugger/lattice_inspector.hpp"
 
 #include <functional>
 #include <optional>

@@ -6,9 +6,9 @@
 #include "slalom/planning/global_planner.hpp"
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/environment.hpp"
-#include "slalom/ui/render_scene.hpp"
-#include "slalom/ui/trace_player.hpp"
-#include "slalom/ui/trace_player_overlays.hpp"
+#include "slalom/ui/render/render_scene.hpp"
+#include "slalom/ui/debugger/trace_player.hpp"
+#include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include <functional>
 #include <memory>

@@ -7,7 +7,7 @@
 #include "slalom/planning/aircraft_state.hpp"
 #include "slalom/planning/stop_condition.hpp"
 #include "slalom/scene/course.hpp"
-#include "slalom/ui/viewport.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <atomic>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "slalom/ui/plan_worker.hpp"
+#include "slalom/ui/editor/plan_worker.hpp"
 
 namespace slalom::ui {
 
