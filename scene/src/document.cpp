@@ -9,6 +9,7 @@ CourseDocument::CourseDocument(Course course) : course_(std::move(course)) {}
 void CourseDocument::reset(Course course, bool saved) {
   assert(!in_transaction());
   course_ = std::move(course);
+  ++generation_;
   steps_.clear();
   index_ = 0;
   saved_index_ = saved ? std::optional<std::size_t>(0) : std::nullopt;

@@ -5,6 +5,7 @@
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/item_ref.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,8 @@ class CourseDocument {
   // A different course (New, Open, restore): a fresh history. `saved` false: a course that differs from
   // its file (a restored recovery), modified until saved.
   void reset(Course course, bool saved = true);
+  // Counts reset()s: what was derived from the document (a plan) names the generation it came from.
+  std::uint64_t generation() const { return generation_; }
 
   void execute(std::unique_ptr<Command> command);
 
@@ -63,6 +66,7 @@ class CourseDocument {
   void follow_selection(const Change& change);
 
   Course course_;
+  std::uint64_t generation_ = 0;
   std::vector<std::unique_ptr<Command>> steps_;
   std::size_t index_ = 0;                   // steps_[0, index_) are applied
   std::optional<std::size_t> saved_index_ = 0;  // nullopt: the saved state is no longer in the history
