@@ -128,16 +128,19 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
   using nlohmann::json;
   const auto& r = flight.result;
   json events = json::array();
+  const auto gate_id = [&](std::size_t k) { return k < course.gates.size() ? json(course.gates[k].id) : json(nullptr); };
   for (const auto& e : r.events)
     events.push_back({{"kind", planning::runtime::to_string(e.kind)}, {"t", e.t}, {"success", e.success},
-                      {"expanded", e.expanded}, {"time_ms", e.time_ms}});
+                      {"expanded", e.expanded}, {"time_ms", e.time_ms}, {"gate", gate_id(e.gate)}});
   json gates = json::array();
   for (const auto& p : r.gates_passed)
     gates.push_back({{"gate", course.gates[p.gate].id}, {"t", p.t}, {"offset", p.offset},
-                     {"angle_deg", p.angle / kDegToRad}});
+                     {"angle_deg", p.angle / kDegToRad}, {"approach", planning::runtime::to_string(p.approach)},
+                     {"misses", p.misses}});
   json report = {
       {"status", planning::runtime::to_string(r.status)},
       {"reason", r.reason},
+      {"failed_gate", r.failed_gate ? gate_id(*r.failed_gate) : json(nullptr)},
       {"course", course.name},
       {"gates_total", course.gates.size()},
       {"gates_passed", r.gates_passed.size()},

@@ -248,6 +248,56 @@ TEST(RuntimeFlight, BothPlannersFailingHandsOverToACollisionFreeLoiter) {
   EXPECT_GE(r.emergency_update_ms.size(), static_cast<std::size_t>(r.trajectory.back().t / 1.0));
 }
 
+// Issue 12: a route that misses the gate (30 m to its side) and a refinement that always fails: the
+// come-around (out along the axis and back in on a Dubins-airplane path, flown and checked) gets through.
+TEST(RuntimeFlight, AGateTheRefinementCannotReachIsFlownByTheComeAround) {
+  ShapeWorld world;
+  world.boxes.push_back({{250, 40, 0}, {330, 120, 150}});  // known, beside the gate's approach
+  const std::vector<Gate> gates{{{300, 0, 60}, direction(0), 8}, {{450, 200, 70}, direction(120), 8}};
+  const PointMassModel model(kLimits);
+  test::LegRoutePlanner global(kLimits);
+  global.aim_off = {0, -30, 0};
+  test::FailingLocalPlanner local;
+  FlightRuntime runtime(model, global, local);
+  auto problem = problem_for(world, gates);
+  runtime.reset(problem);
+  ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
+  const RuntimeResult& r = runtime.result();
+  const FlightCheck c = check_flight(r, gates, problem.align_tolerance, world);
+  EXPECT_EQ(c.gates_in_order, (std::vector<std::size_t>{0, 1}));
+  EXPECT_GT(c.min_obstacle_distance, 0.0);
+  EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
+  EXPECT_LE(c.max_climb, kLimits.max_climb + 1e-6);
+  ASSERT_EQ(r.gates_passed.size(), 2u);
+  for (const auto& g : r.gates_passed) {
+    EXPECT_EQ(g.approach, runtime::GateApproach::come_around);
+    EXPECT_EQ(g.misses, 0u);  // tried as soon as both refinements failed, before the route missed
+  }
+}
+
+// A gate pitched 80 degrees cannot be crossed within the 20-degree alignment by an aircraft that climbs
+// at most 45: the flight ends failed within a few misses (not by the time limit), naming the gate.
+TEST(RuntimeFlight, AGateThatCannotBeFlownEndsTheFlightAtOnceNamingIt) {
+  ShapeWorld world;
+  const std::vector<Gate> gates{{{300, 0, 60}, direction(0, 80), 8}};
+  const PointMassModel model(kLimits);
+  test::LegRoutePlanner global(kLimits);
+  test::PrimitivePlanner local(model);
+  FlightRuntime runtime(model, global, local);
+  runtime.reset(problem_for(world, gates));
+  ASSERT_EQ(runtime.run(), FlightStatus::failed);
+  const RuntimeResult& r = runtime.result();
+  EXPECT_NE(r.reason, "time limit");
+  EXPECT_NE(r.reason.find("gate 1 cannot be flown"), std::string::npos) << r.reason;
+  ASSERT_TRUE(r.failed_gate.has_value());
+  EXPECT_EQ(*r.failed_gate, 0u);
+  EXPECT_TRUE(r.gates_passed.empty());
+  EXPECT_LE(r.replans, 12u);
+  const auto come_arounds = std::count_if(r.events.begin(), r.events.end(),
+                                          [](const PlanEvent& e) { return e.kind == PlanEvent::Kind::come_around; });
+  EXPECT_GE(come_arounds, 1);
+}
+
 TEST(RuntimeFlight, IsDeterministic) {
   const auto fly = [] {
     ShapeWorld world = sphere_on_the_leg();

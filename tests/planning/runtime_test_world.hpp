@@ -72,20 +72,22 @@ class LegRoutePlanner final : public runtime::GlobalRoutePlanner {
   explicit LegRoutePlanner(const AircraftLimits& limits) : limits_(limits) {}
   int calls = 0;
   int fail_after = 1 << 30;  // calls beyond this many fail (scripted failure)
+  Eigen::Vector3d aim_off = Eigen::Vector3d::Zero();  // added to every gate's points: a route that misses them
 
-  std::optional<runtime::GlobalRoute> plan(const AircraftState& from, std::span<const runtime::Gate> gates,
-                                           const SpaceQuery& known, double margin) override {
-    if (++calls > fail_after) return std::nullopt;
+  runtime::GlobalRoute plan(const AircraftState& from, std::span<const runtime::Gate> gates, const SpaceQuery& known,
+                            double margin) override {
+    if (++calls > fail_after) return {};
     margin_ = margin;
     runtime::GlobalRoute route;
     route.points.push_back(from.position);
     const double rh = limits_.min_turn_radius;
     for (const auto& gate : gates) {
-      if (!add_leg(route, gate.position - 2 * rh * gate.normal, known)) return std::nullopt;
-      if (!add_leg(route, gate.position, known)) return std::nullopt;
+      if (!add_leg(route, gate.position + aim_off - 2 * rh * gate.normal, known)) return {};
+      if (!add_leg(route, gate.position + aim_off, known)) return {};
       route.gate_points.push_back(route.points.size() - 1);
-      if (!add_leg(route, gate.position + rh * gate.normal, known)) return std::nullopt;
+      if (!add_leg(route, gate.position + aim_off + rh * gate.normal, known)) return {};
     }
+    route.found = true;
     route.expanded = route.points.size();
     return route;
   }
@@ -124,8 +126,8 @@ class PrimitivePlanner final : public runtime::LocalPathPlanner {
   explicit PrimitivePlanner(const AircraftModel& model) : table_(generate_primitives(model)), limits_(model.limits()) {}
   int calls = 0;
 
-  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known,
-                          double margin) override {
+  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                          unsigned /*effort*/) override {
     ++calls;
     const auto t0 = std::chrono::steady_clock::now();
     struct Node {
@@ -208,7 +210,7 @@ class PrimitivePlanner final : public runtime::LocalPathPlanner {
 class FailingLocalPlanner final : public runtime::LocalPathPlanner {
  public:
   int calls = 0;
-  runtime::LocalPlan plan(const AircraftState&, const LocalGoal&, const SpaceQuery&, double) override {
+  runtime::LocalPlan plan(const AircraftState&, const LocalGoal&, const SpaceQuery&, double, unsigned) override {
     ++calls;
     return {};
   }
@@ -219,10 +221,11 @@ class EveryOtherFailsPlanner final : public runtime::LocalPathPlanner {
  public:
   explicit EveryOtherFailsPlanner(runtime::LocalPathPlanner& inner) : inner_(&inner) {}
   std::vector<LocalGoal> goals;
-  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) override {
+  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                          unsigned effort) override {
     goals.push_back(goal);
     if (goals.size() % 2 == 1) return {};
-    return inner_->plan(from, goal, known, margin);
+    return inner_->plan(from, goal, known, margin, effort);
   }
 
  private:
@@ -233,7 +236,7 @@ class EveryOtherFailsPlanner final : public runtime::LocalPathPlanner {
 class NoProgressLocalPlanner final : public runtime::LocalPathPlanner {
  public:
   int calls = 0;
-  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal&, const SpaceQuery&, double) override {
+  runtime::LocalPlan plan(const AircraftState& from, const LocalGoal&, const SpaceQuery&, double, unsigned) override {
     ++calls;
     runtime::LocalPlan out;
     out.found = true;

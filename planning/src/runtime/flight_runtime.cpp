@@ -1,5 +1,8 @@
 #include "slalom/planning/runtime/flight_runtime.hpp"
 
+#include "slalom/planning/dubins.hpp"
+#include "slalom/planning/dubins_airplane.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -23,6 +26,42 @@ Pose pose_along(const Eigen::Vector3d& position, const Eigen::Vector3d& directio
   return {position, std::atan2(direction.y(), direction.x()), std::asin(std::clamp(direction.normalized().z(), -1.0, 1.0))};
 }
 
+// A Dubins-airplane path sampled every `step` metres: the horizontal Dubins path at Rh,min, after as many
+// full turns on the start's circle as the climb at mu_max needs, with the height spread evenly.
+std::vector<Pose> dubins_airplane_points(const Pose& from, const Pose& to, const AircraftLimits& limits, double step) {
+  const double r = limits.min_turn_radius;
+  const DubinsPath path = shortest_dubins_path({from.position.x(), from.position.y(), from.yaw},
+                                               {to.position.x(), to.position.y(), to.yaw}, r);
+  const double dz = to.position.z() - from.position.z();
+  const double circle = 2 * std::numbers::pi * r;
+  double loops = 0.0;
+  while (std::abs(dz) > (path.length() + loops) * std::tan(limits.max_climb)) loops += circle;
+  const double total = path.length() + loops;
+  const double turn = path.word == DubinsWord::RSR || path.word == DubinsWord::RSL || path.word == DubinsWord::RLR ? -1.0 : 1.0;
+  const Eigen::Vector2d p0 = from.position.head<2>();
+  const Eigen::Vector2d centre = p0 + turn * r * Eigen::Vector2d(-std::sin(from.yaw), std::cos(from.yaw));
+  const double pitch = std::atan2(dz, total);
+  std::vector<Pose> out;
+  for (double s = 0.0;; s = std::min(s + step, total)) {
+    Pose pose;
+    if (s < loops) {
+      const double a = turn * s / r;
+      const Eigen::Vector2d d = p0 - centre;
+      pose.position.head<2>() = centre + Eigen::Vector2d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y());
+      pose.yaw = from.yaw + a;
+    } else {
+      const Pose2D h = path.at(s - loops);
+      pose.position.head<2>() = Eigen::Vector2d(h.x, h.y);
+      pose.yaw = h.yaw;
+    }
+    pose.position.z() = from.position.z() + dz * (total > 0 ? s / total : 1.0);
+    pose.pitch = pitch;
+    out.push_back(pose);
+    if (s >= total) break;
+  }
+  return out;
+}
+
 }  // namespace
 
 const char* to_string(FlightStatus status) {
@@ -35,11 +74,22 @@ const char* to_string(FlightStatus status) {
   return "?";
 }
 
+const char* to_string(GateApproach approach) {
+  switch (approach) {
+    case GateApproach::route: return "route";
+    case GateApproach::refined: return "refined";
+    case GateApproach::shot: return "shot";
+    case GateApproach::come_around: return "come_around";
+  }
+  return "?";
+}
+
 const char* to_string(PlanEvent::Kind kind) {
   switch (kind) {
     case PlanEvent::Kind::global_initial: return "global_initial";
     case PlanEvent::Kind::local_detour: return "local_detour";
     case PlanEvent::Kind::local_gate: return "local_gate";
+    case PlanEvent::Kind::come_around: return "come_around";
     case PlanEvent::Kind::global_replan: return "global_replan";
     case PlanEvent::Kind::emergency: return "emergency";
   }
@@ -57,18 +107,9 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   assert(problem.world != nullptr);
   problem_ = problem;
   result_ = {};
+  f_ = {};
   model_->reset(problem.start);
-  next_gate_ = 0;
-  gate_approach_tries_ = 0;
-  flying_emergency_ = false;
-  path_.clear();
-  path_arc_.clear();
-  gate_tags_.clear();
-  follower_.reset();
-  step_index_ = 0;
-  prediction_ = {};
-  last_sample_time_ = model_->state().time;
-  result_.trajectory.clear();
+  f_.last_sample_time = model_->state().time;
   record_sample();
 
   problem_.world->sense(model_->state().position, problem_.sensor_range);
@@ -81,7 +122,7 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
     take_emergency("no global route over the known map");
     return;
   }
-  max_time_ = model_->state().time + 4.0 * path_arc_.back() / model_->limits().speed + 300.0;
+  f_.max_time = model_->state().time + 4.0 * f_.path_arc.back() / model_->limits().speed + 300.0;
   handle_blockage();
 }
 
@@ -97,102 +138,152 @@ FlightStatus FlightRuntime::step() {
   const Eigen::Vector3d before = model_->state().position;
 
   const bool changed = problem_.world->sense(before, problem_.sensor_range);
-  if (changed) prediction_.checked = 0;
-  if (changed || model_->state().time - last_emergency_update_ >= settings_.emergency_period - 1e-9) update_emergency();
+  if (changed) f_.prediction.checked = 0;
+  if (changed || model_->state().time - f_.last_emergency_update >= settings_.emergency_period - 1e-9) update_emergency();
   // The path ahead is checked every step, not only when the map changes: an obstacle sensed at the edge of
   // the range may lie further along a curving path than the horizon, and comes into it later.
-  if (!flying_emergency_ && handle_blockage()) refine_gate();
+  if (f_.mode != Mode::emergency && handle_blockage()) refine_gate();
 
-  model_->advance(follower_->command(model_->state()), dt);
-  ++step_index_;
+  model_->advance(f_.follower->command(model_->state()), dt);
+  ++f_.step_index;
   const AircraftState now = model_->state();
-  if (now.time - last_sample_time_ >= settings_.sample_period - 1e-9) record_sample();
+  if (now.time - f_.last_sample_time >= settings_.sample_period - 1e-9) record_sample();
 
   if (!known().point_free(now.position)) {
     finish(FlightStatus::failed, "collision with a known obstacle");
     return result_.status;
   }
-  if (flying_emergency_) {
-    if (now.time >= emergency_end_time_) finish(FlightStatus::emergency, result_.reason);
+  if (f_.mode == Mode::emergency) {
+    if (now.time >= f_.emergency_end_time) finish(FlightStatus::emergency, result_.reason);
     return result_.status;
   }
-  const Gate& gate = problem_.gates[next_gate_];
+  const Gate& gate = next_gate_ref();
   const auto crossing = cross_gate(gate, before, now.position, problem_.align_tolerance, 3.0 * gate.radius);
   // Past the gate's point of the path without crossing its plane near the disc is a miss too (the
-  // predicted track is checked up to that point only).
+  // predicted track is checked up to that point only), and so is the end of a path that led through it.
   const auto gate_arc = next_gate_arc();
-  const bool went_past = !crossing && gate_arc && follower_->progress() > *gate_arc + 3.0 * gate.radius;
-  if (crossing || went_past) {
-    if (crossing && crossing->passed) {
-      result_.gates_passed.push_back({next_gate_, now.time, crossing->point, crossing->offset, crossing->angle});
-      ++next_gate_;
-      gate_approach_tries_ = 0;
-      if (next_gate_ == problem_.gates.size()) {
-        finish(FlightStatus::ok);
-        return result_.status;
-      }
-    } else if (!plan_global(PlanEvent::Kind::global_replan)) {  // missed it: come round again
-      take_emergency("gate missed and no global route back to it");
-    } else {
-      handle_blockage();
-    }
-  } else if (follower_->finished() && !plan_global(PlanEvent::Kind::global_replan)) {
-    take_emergency("route ended before the last gate and no global route");
+  const bool went_past =
+      !crossing && gate_arc && (f_.follower->progress() > *gate_arc + 3.0 * gate.radius || f_.follower->finished());
+  if (crossing && crossing->passed) {
+    result_.gates_passed.push_back(
+        {f_.next_gate, now.time, crossing->point, crossing->offset, crossing->angle, f_.gate.approach, f_.gate.misses});
+    ++f_.next_gate;
+    f_.gate = {};
+    if (f_.mode != Mode::route_kept) f_.mode = Mode::route;
+    if (f_.next_gate == problem_.gates.size()) finish(FlightStatus::ok);
+  } else if (crossing || went_past || stalled()) {
+    handle_miss();
+  } else if (f_.follower->finished()) {
+    replan_or_emergency("route ended before the last gate and no global route");
   }
-  if (result_.status == FlightStatus::running && now.time > max_time_) finish(FlightStatus::failed, "time limit");
+  // Replanning that never gets the aircraft through the gate is not progress either.
+  constexpr std::size_t kMaxReplansPerGate = 12;
+  if (result_.status == FlightStatus::running && f_.gate.replans > kMaxReplansPerGate)
+    fail_gate(std::to_string(f_.gate.replans) + " global replans without passing it" +
+              (f_.gate.last_failure.empty() ? "" : "; " + f_.gate.last_failure));
+  if (result_.status == FlightStatus::running && now.time > f_.max_time) finish(FlightStatus::failed, "time limit");
   return result_.status;
+}
+
+void FlightRuntime::handle_miss() {
+  // The first miss comes round on a global replan, whose approach is refined again with four times the
+  // search budget from further back; from the second miss the come-around is tried first. A gate missed
+  // kMaxMisses times cannot be flown from here: the flight ends at once, naming it.
+  constexpr std::size_t kMaxMisses = 4;
+  GateAttempt& g = f_.gate;
+  ++g.misses;
+  if (g.misses >= kMaxMisses) {
+    fail_gate("missed " + std::to_string(g.misses) + " times" + (g.last_failure.empty() ? "" : "; " + g.last_failure));
+    return;
+  }
+  if (!replan_or_emergency("gate missed and no global route back to it")) return;
+  if (g.misses >= 2 && come_around()) return;
+  handle_blockage();
+}
+
+bool FlightRuntime::stalled() {
+  // Two full turns' worth of flight that got less than a quarter of it along the path: the aircraft circles
+  // below or beside a path it cannot fly (a climb too steep while banked), which no check above sees.
+  const double window = 4 * std::numbers::pi * model_->limits().min_turn_radius;
+  const double flown = (model_->state().time - f_.watch.time) * model_->limits().speed;
+  if (flown < window) return false;
+  const bool stuck = f_.follower->progress() - f_.watch.progress < 0.25 * window;
+  f_.watch = {model_->state().time, f_.follower->progress()};
+  if (stuck) f_.gate.last_failure = "the aircraft circled without making progress along its path";
+  return stuck;
+}
+
+void FlightRuntime::fail_gate(const std::string& why) {
+  finish(FlightStatus::failed, "gate " + std::to_string(f_.next_gate + 1) + " cannot be flown: " + why);
 }
 
 void FlightRuntime::follow(std::vector<Eigen::Vector3d> points, std::vector<int> gate_tags) {
   assert(points.size() == gate_tags.size() && points.size() >= 2);
-  path_ = std::move(points);
-  path_arc_ = arc_lengths(path_);
-  gate_tags_ = std::move(gate_tags);
-  follower_.emplace(guidance_, path_);
-  ++path_version_;
+  f_.path = std::move(points);
+  f_.path_arc = arc_lengths(f_.path);
+  f_.gate_tags = std::move(gate_tags);
+  f_.follower.emplace(guidance_, f_.path);
+  ++f_.path_version;
+  f_.watch = {model_->state().time, 0.0};
 }
 
 std::optional<double> FlightRuntime::next_gate_arc() const {
-  for (std::size_t i = 0; i < path_.size(); ++i)
-    if (gate_tags_[i] == static_cast<int>(next_gate_)) return path_arc_[i];
+  for (std::size_t i = 0; i < f_.path.size(); ++i)
+    if (f_.gate_tags[i] == static_cast<int>(f_.next_gate)) return f_.path_arc[i];
   return std::nullopt;
 }
 
 bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::span<const Gate> remaining(problem_.gates.data() + next_gate_, problem_.gates.size() - next_gate_);
+  const std::span<const Gate> remaining(problem_.gates.data() + f_.next_gate, problem_.gates.size() - f_.next_gate);
   // The local plans' margin: with thin layers (a shallow mu_max) the lattice's own 1 m would put route
   // cells over a roof inside the blockage check's margin, and every detour would end on them again.
-  std::optional<GlobalRoute> route = global_->plan(model_->state(), remaining, known(), plan_margin());
+  GlobalRoute route = global_->plan(model_->state(), remaining, known(), plan_margin());
   const double ms = elapsed_ms(t0);
-  const bool ok = route && route->points.size() >= 2 && route->gate_points.size() == remaining.size();
-  result_.events.push_back({kind, model_->state().time, ok, route ? route->expanded : 0, ms});
+  const bool ok = route.found && route.points.size() >= 2 && route.gate_points.size() == remaining.size();
+  record_event(kind, ok, route.expanded, ms);
   result_.global_time_ms += ms;
-  if (kind != PlanEvent::Kind::global_initial) ++result_.replans;
-  if (!route) return false;
-  result_.global_expanded += route->expanded;
-  result_.global_revisited += route->revisited;
-  result_.global_routes.push_back(*route);
-  if (!ok) return false;
-  std::vector<int> tags(route->points.size(), -1);
-  for (std::size_t k = 0; k < route->gate_points.size(); ++k) tags[route->gate_points[k]] = static_cast<int>(next_gate_ + k);
-  follow(route->points, std::move(tags));
-  check_astray_ = true;
-  gate_approach_tries_ = 0;
+  result_.global_expanded += route.expanded;
+  result_.global_revisited += route.revisited;
+  if (kind != PlanEvent::Kind::global_initial) {
+    ++result_.replans;
+    ++f_.gate.replans;
+  }
+  if (!ok) {
+    f_.gate.last_failure = "no global route to it (" + std::to_string(route.expanded) + " expansions)";
+    return false;
+  }
+  result_.global_routes.push_back(route);
+  std::vector<int> tags(route.points.size(), -1);
+  for (std::size_t k = 0; k < route.gate_points.size(); ++k)
+    tags[route.gate_points[k]] = static_cast<int>(f_.next_gate + k);
+  follow(std::move(route.points), std::move(tags));
+  f_.mode = Mode::route;
+  f_.gate.refinements = 0;
+  f_.gate.approach = GateApproach::route;
   return true;
 }
 
+bool FlightRuntime::replan_or_emergency(const std::string& reason) {
+  if (plan_global(PlanEvent::Kind::global_replan)) return true;
+  take_emergency(reason);
+  return false;
+}
+
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
-                               const Eigen::Vector3d& exit_direction) {
+                               const Eigen::Vector3d& exit_direction, unsigned effort) {
   const auto t0 = std::chrono::steady_clock::now();
-  LocalPlan plan = local_->plan(model_->state(), goal, known(), plan_margin());
+  LocalPlan plan = local_->plan(model_->state(), goal, known(), plan_margin(), effort);
   const double ms = elapsed_ms(t0);
-  result_.events.push_back({kind, model_->state().time, plan.found, plan.expanded, ms});
+  record_event(kind, plan.found, plan.expanded, ms);
   result_.local_time_ms += ms;
   result_.local_expanded += plan.expanded;
   if (kind == PlanEvent::Kind::local_detour) ++result_.replans;
   const bool usable = plan.found && plan.points.size() >= 2;
+  const bool shot = plan.shot;
   std::vector<Eigen::Vector3d> points = plan.points;
+  if (!usable && kind == PlanEvent::Kind::local_gate)
+    f_.gate.last_failure = "the approach search failed (" + std::to_string(plan.expanded) + " expansions)";
   result_.local_plans.push_back(std::move(plan));
   if (!usable) return false;
 
@@ -200,36 +291,40 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   // ends that run before it), then the old path beyond the goal.
   std::vector<int> tags(points.size(), -1);
   const double run = 0.5 * model_->limits().min_turn_radius;
-  if (kind == PlanEvent::Kind::local_gate) {
-    points.push_back(problem_.gates[next_gate_].position);
-    tags.push_back(static_cast<int>(next_gate_));
+  const bool to_gate = kind == PlanEvent::Kind::local_gate;
+  if (to_gate) {
+    points.push_back(next_gate_ref().position);
+    tags.push_back(static_cast<int>(f_.next_gate));
   }
   points.push_back(points.back() + exit_direction.normalized() * run);
   tags.push_back(-1);
-  for (std::size_t i = 0; i < path_.size(); ++i) {
-    if (path_arc_[i] <= resume_arc + run) continue;
-    points.push_back(path_[i]);
-    tags.push_back(gate_tags_[i] == static_cast<int>(next_gate_) && kind == PlanEvent::Kind::local_gate ? -1 : gate_tags_[i]);
+  for (std::size_t i = 0; i < f_.path.size(); ++i) {
+    if (f_.path_arc[i] <= resume_arc + run) continue;
+    points.push_back(f_.path[i]);
+    tags.push_back(f_.gate_tags[i] == static_cast<int>(f_.next_gate) && to_gate ? -1 : f_.gate_tags[i]);
   }
-  if (points.size() < 2) return false;
   follow(std::move(points), std::move(tags));
+  if (to_gate) {
+    f_.mode = Mode::approach;
+    f_.gate.approach = shot ? GateApproach::shot : GateApproach::refined;
+  }
   return true;
 }
 
 std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {
-  TrackPrediction& p = prediction_;
-  if (p.path_version != path_version_ || !p.model) {
+  TrackPrediction& p = f_.prediction;
+  if (p.path_version != f_.path_version || !p.model) {
     p = {};
-    p.path_version = path_version_;
-    p.first_step = step_index_;
+    p.path_version = f_.path_version;
+    p.first_step = f_.step_index;
     p.model = model_->clone();
-    p.follower = *follower_;
+    p.follower = *f_.follower;
   }
-  const std::size_t flown = std::min(step_index_ - p.first_step, p.points.size());
+  const std::size_t flown = std::min(f_.step_index - p.first_step, p.points.size());
   p.points.erase(p.points.begin(), p.points.begin() + static_cast<std::ptrdiff_t>(flown));
   p.progress.erase(p.progress.begin(), p.progress.begin() + static_cast<std::ptrdiff_t>(flown));
   p.checked -= std::min(p.checked, flown);
-  p.first_step = step_index_;
+  p.first_step = f_.step_index;
   // As far ahead as the sensor sees; the path past its end is extended straight on.
   const double dt = settings_.control_step;
   const auto steps = static_cast<std::size_t>(std::ceil(problem_.sensor_range / model_->limits().speed / dt));
@@ -239,18 +334,18 @@ std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {
     p.progress.push_back(p.follower->progress());
   }
   // Too close: half the margin of the plans (the prediction is exact, the margin is for the map's
-  // resolution). Astray: a turn radius from the path, where the guidance no longer tracks it (an aircraft
-  // that cannot climb as steeply as the lattice route while turning circles below it); a local plan of
-  // the model's own primitives is tried once, else the route is kept. Up to the next gate only: the
-  // approach is refined there, and the path beyond is checked once the gate is passed.
+  // resolution). Astray (on a global route only): a turn radius from the path, where the guidance no
+  // longer tracks it (an aircraft that cannot climb as steeply as the lattice route while turning circles
+  // below it); a local plan of the model's own primitives is tried once, else the route is kept. Up to the
+  // next gate only: the approach is refined there, and the path beyond is checked once the gate is passed.
   const double near = 0.5 * settings_.clearance_margin;
   const double astray = model_->limits().min_turn_radius;
-  const double gate_arc = next_gate_arc().value_or(path_arc_.back());
+  const double gate_arc = next_gate_arc().value_or(f_.path_arc.back());
   for (; p.checked < p.points.size() && p.progress[p.checked] <= gate_arc; ++p.checked) {
     const Eigen::Vector3d& x = p.points[p.checked];
     const double s = p.progress[p.checked];
     if (known().clearance(x, near) < near) return Blockage{s, s};
-    if (check_astray_ && (x - follower_->point_at(s)).norm() > astray) return Blockage{s, s, true};
+    if (f_.mode == Mode::route && (x - f_.follower->point_at(s)).norm() > astray) return Blockage{s, s, true};
   }
   return std::nullopt;
 }
@@ -260,14 +355,14 @@ std::optional<FlightRuntime::Blockage> FlightRuntime::blocked_ahead() {
   // however long the path's segments are.
   constexpr double kPiece = 4.0;
   const double margin = settings_.clearance_margin;
-  const double s0 = follower_->progress();
+  const double s0 = f_.follower->progress();
   const double horizon = s0 + problem_.sensor_range;
-  const double end = path_arc_.back();
+  const double end = f_.path_arc.back();
   std::optional<Blockage> blocked;
   for (double s = s0; s < end; s += kPiece) {
     if (!blocked && s > horizon) break;
     const double next = std::min(s + kPiece, end);
-    if (!known().segment_free(follower_->point_at(s), follower_->point_at(next), margin)) {
+    if (!known().segment_free(f_.follower->point_at(s), f_.follower->point_at(next), margin)) {
       if (!blocked) blocked = Blockage{s, next};
       blocked->last = next;
     } else if (blocked) {
@@ -283,26 +378,18 @@ std::optional<FlightRuntime::Blockage> FlightRuntime::blocked_ahead() {
 
 bool FlightRuntime::handle_blockage() {
   // Detour locally as often as new blockages come into view (each detour is checked like the path it
-  // replaced); the first local failure, or a chain of detours that never clears the path, falls back to
-  // one global replan, a second one to the emergency plan.
+  // replaced). The first local failure, or a chain of detours that never clears the path, falls back to
+  // one global replan; the second time, to the emergency plan.
   constexpr int kMaxDetours = 8;
-  bool replanned = false;
-  int detours = 0;
-  for (;;) {
-    const auto blocked = blocked_ahead();
-    if (!blocked) return true;
-    if (detours == kMaxDetours) {
-      if (replanned || !plan_global(PlanEvent::Kind::global_replan)) break;
-      replanned = true;
-      detours = 0;
-      continue;
+  for (int round = 0; round < 2; ++round) {
+    if (round == 1 && !plan_global(PlanEvent::Kind::global_replan)) break;
+    for (int detours = 0;; ++detours) {
+      const auto blocked = blocked_ahead();
+      if (!blocked) return true;
+      if (detours == kMaxDetours) break;
+      if (blocked->advisory) f_.mode = Mode::route_kept;
+      if (!plan_detour(*blocked) && !blocked->advisory) break;
     }
-    ++detours;
-    if (blocked->advisory) check_astray_ = false;
-    if (plan_detour(*blocked) || blocked->advisory) continue;
-    if (replanned || !plan_global(PlanEvent::Kind::global_replan)) break;
-    replanned = true;
-    detours = 0;
   }
   if (!blocked_ahead()) return true;
   take_emergency("local and global planners failed to get past a blockage");
@@ -315,21 +402,20 @@ bool FlightRuntime::plan_detour(const Blockage& blocked) {
   // route (45 degree climbs with corners) can lie just beyond what the aircraft can climb in that distance
   // (the F-16 from a level start needs some 9000 expansions for one 40 m up a 45 degree climb, 100 for
   // one 10 m further), and keeping the route instead leaves it circling below the climb.
-  const double end = path_arc_.back();
+  const double end = f_.path_arc.back();
   const double margin = settings_.clearance_margin;
   double s = blocked.last;
   for (int attempt = 0; attempt < 2; ++attempt) {
     s += settings_.subgoal_beyond;
-    while (s < end && known().clearance(follower_->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
+    while (s < end && known().clearance(f_.follower->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
     const auto gate_arc = next_gate_arc();
     if (gate_arc && *gate_arc <= s) {
-      const Gate& gate = problem_.gates[next_gate_];
-      gate_approach_tries_ = kGateApproachTries;
+      const Gate& gate = next_gate_ref();
       return plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);
     }
-    const Eigen::Vector3d direction = follower_->point_at(s + 1.0) - follower_->point_at(s - 1.0);
+    const Eigen::Vector3d direction = f_.follower->point_at(s + 1.0) - f_.follower->point_at(s - 1.0);
     LocalGoal goal;
-    goal.pose = pose_along(follower_->point_at(s), direction);
+    goal.pose = pose_along(f_.follower->point_at(s), direction);
     if (plan_local(goal, PlanEvent::Kind::local_detour, s, direction)) return true;
   }
   return false;
@@ -344,51 +430,142 @@ LocalGoal FlightRuntime::gate_goal(const Gate& gate) const {
 }
 
 void FlightRuntime::refine_gate() {
-  // From gate_refine_distance the route still has room to line up with a gate it curls into (a lattice
-  // route meets a gate whose heading lies between two lattice directions up to 22.5 degrees off). A
-  // search to so far a goal can fail where one from closer succeeds: a failure is tried once more from
-  // 60 % of the distance. On a second failure the route still leads through the gate.
+  // The approach is refined once the gate is gate_refine_distance ahead, along the path or along the
+  // shortest Dubins-airplane path to the approach pose, whichever comes first: a lattice route meets a
+  // gate whose heading lies between two lattice directions (up to 22.5 degrees off the nearest) by curling
+  // into it, and at 100 m of such a path the aircraft can be 35 m from the gate heading away from it. A
+  // failure is tried once more from 60 % of the distance (a far goal can be out of the search's reach
+  // where a nearer one is not), then by the come-around; if that fails too the route, which leads through
+  // the gate on the lattice, is kept. After a miss the search gets four times the budget, from further back.
+  constexpr int kTries = 2;
   constexpr double kSecondTry = 0.6;
-  if (gate_approach_tries_ >= kGateApproachTries) return;
+  if (f_.mode == Mode::approach || f_.gate.refinements >= kTries) return;
   const auto gate_arc = next_gate_arc();
-  const double distance = settings_.gate_refine_distance * (gate_approach_tries_ == 0 ? 1.0 : kSecondTry);
-  if (!gate_arc || *gate_arc - follower_->progress() > distance) return;
-  ++gate_approach_tries_;
-  const Gate& gate = problem_.gates[next_gate_];
-  if (plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal))
-    gate_approach_tries_ = kGateApproachTries;
+  if (!gate_arc) return;
+  const bool missed = f_.gate.misses > 0;
+  const double distance =
+      settings_.gate_refine_distance * (f_.gate.refinements == 0 ? 1.0 : kSecondTry) * (missed ? 1.5 : 1.0);
+  const Gate& gate = next_gate_ref();
+  const LocalGoal goal = gate_goal(gate);
+  const AircraftState now = model_->state();
+  if (*gate_arc - f_.follower->progress() > distance &&
+      dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length > distance)
+    return;
+  ++f_.gate.refinements;
+  if (plan_local(goal, PlanEvent::Kind::local_gate, *gate_arc, gate.normal, missed ? 4u : 1u)) return;
+  if (f_.gate.refinements == kTries) come_around();
+}
+
+bool FlightRuntime::come_around() {
+  // Candidates, in order: straight on for 0 or 2 Rh,min (out along the axis when the gate was just
+  // missed), then a Dubins-airplane path at 1.1 Rh,min (the follower's slack) to the gate axis 2, 3.5 or
+  // 5 Rh,min before the gate, then straight through the centre and Rh,min/2 beyond. Each is flown by a
+  // copy of the model and the follower; the first that stays clear of known obstacles (half the margin,
+  // as the predicted track) and passes the gate is followed, with the old path beyond the gate.
+  const auto t0 = std::chrono::steady_clock::now();
+  const Gate& gate = next_gate_ref();
+  const AircraftLimits limits = model_->limits();
+  const double rh = limits.min_turn_radius;
+  const double near = 0.5 * settings_.clearance_margin;
+  const AircraftState now = model_->state();
+  const Pose heading{now.position, now.yaw, 0.0};
+  AircraftLimits wide = limits;
+  wide.min_turn_radius = 1.1 * rh;
+  const Pose entry_pose = pose_along(gate.position, gate.normal);
+  std::size_t simulated = 0;
+  std::optional<std::vector<Eigen::Vector3d>> found;
+  for (const double run_out : {0.0, 2.0}) {
+    for (const double before : {2.0, 3.5, 5.0}) {
+      if (found) break;
+      Pose from = heading;
+      from.position += run_out * rh * heading.direction();
+      Pose entry = entry_pose;
+      entry.position -= before * rh * gate.normal;
+      std::vector<Eigen::Vector3d> points{now.position};
+      for (const Pose& p : dubins_airplane_points(from, entry, wide, 2.0)) points.push_back(p.position);
+      points.push_back(gate.position);
+      const std::size_t gate_index = points.size() - 1;
+      points.push_back(gate.position + 0.5 * rh * gate.normal);
+      const bool clear = std::all_of(points.begin(), points.end(),
+                                     [&](const Eigen::Vector3d& x) { return known().clearance(x, near) >= near; });
+      if (!clear) continue;
+      // Fly it: at most twice its length's time.
+      const std::unique_ptr<AircraftModel> model = model_->clone();
+      PathFollower follower(guidance_, points);
+      const double arc_to_gate = arc_lengths(points)[gate_index];
+      const auto max_steps = static_cast<std::size_t>(2.0 * arc_to_gate / limits.speed / settings_.control_step) + 50;
+      bool passed = false;
+      for (std::size_t k = 0; k < max_steps && !passed; ++k) {
+        const Eigen::Vector3d a = model->state().position;
+        model->advance(follower.command(model->state()), settings_.control_step);
+        const Eigen::Vector3d b = model->state().position;
+        ++simulated;
+        if (known().clearance(b, near) < near) break;
+        const auto crossing = cross_gate(gate, a, b, problem_.align_tolerance, 3.0 * gate.radius);
+        if (crossing && !crossing->passed) break;
+        passed = crossing.has_value();
+      }
+      if (passed) found = std::move(points);
+    }
+  }
+  const double ms = elapsed_ms(t0);
+  record_event(PlanEvent::Kind::come_around, found.has_value(), simulated, ms);
+  result_.local_time_ms += ms;
+  if (!found) {
+    f_.gate.last_failure = "no come-around is clear of obstacles and passes it";
+    return false;
+  }
+  std::vector<Eigen::Vector3d> points = std::move(*found);
+  std::vector<int> tags(points.size(), -1);
+  tags[tags.size() - 2] = static_cast<int>(f_.next_gate);
+  if (const auto gate_arc = next_gate_arc())
+    for (std::size_t i = 0; i < f_.path.size(); ++i) {
+      if (f_.path_arc[i] <= *gate_arc + 0.5 * rh) continue;
+      points.push_back(f_.path[i]);
+      tags.push_back(f_.gate_tags[i] == static_cast<int>(f_.next_gate) ? -1 : f_.gate_tags[i]);
+    }
+  follow(std::move(points), std::move(tags));
+  f_.mode = Mode::approach;
+  f_.gate.approach = GateApproach::come_around;
+  return true;
 }
 
 void FlightRuntime::update_emergency() {
   const auto t0 = std::chrono::steady_clock::now();
-  emergency_plan_ = emergency_planner_.plan(model_->state(), known());
+  f_.emergency_plan = emergency_planner_.plan(model_->state(), known());
   result_.emergency_update_ms.push_back(elapsed_ms(t0));
-  last_emergency_update_ = model_->state().time;
+  f_.last_emergency_update = model_->state().time;
 }
 
 void FlightRuntime::take_emergency(const std::string& reason) {
   result_.reason = reason;
   ++result_.emergencies;
-  result_.events.push_back({PlanEvent::Kind::emergency, model_->state().time, emergency_plan_.safe, 0, 0.0});
-  result_.emergency = emergency_plan_;
-  flying_emergency_ = true;
-  std::vector<int> tags(emergency_plan_.path.size(), -1);
-  follow(emergency_plan_.path, std::move(tags));
+  record_event(PlanEvent::Kind::emergency, f_.emergency_plan.safe, 0, 0.0);
+  result_.emergency = f_.emergency_plan;
+  f_.mode = Mode::emergency;
+  std::vector<int> tags(f_.emergency_plan.path.size(), -1);
+  follow(f_.emergency_plan.path, std::move(tags));
   // Fly to the loiter and once round it.
-  const double circle = 2 * std::numbers::pi * emergency_plan_.radius;
-  emergency_end_time_ = model_->state().time + (emergency_plan_.approach_length + circle) / model_->limits().speed;
+  const double circle = 2 * std::numbers::pi * f_.emergency_plan.radius;
+  f_.emergency_end_time =
+      model_->state().time + (f_.emergency_plan.approach_length + circle) / model_->limits().speed;
+}
+
+void FlightRuntime::record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms) {
+  result_.events.push_back({kind, model_->state().time, success, expanded, time_ms, f_.next_gate});
 }
 
 void FlightRuntime::record_sample() {
   const AircraftState s = model_->state();
   result_.trajectory.push_back({s.time, s.position, s.yaw, s.pitch, s.roll});
-  last_sample_time_ = s.time;
+  f_.last_sample_time = s.time;
 }
 
 void FlightRuntime::finish(FlightStatus status, std::string reason) {
   if (result_.trajectory.empty() || result_.trajectory.back().t < model_->state().time) record_sample();
   result_.status = status;
   if (!reason.empty()) result_.reason = std::move(reason);
+  if (f_.next_gate < problem_.gates.size()) result_.failed_gate = f_.next_gate;
 }
 
 }  // namespace slalom::planning::runtime

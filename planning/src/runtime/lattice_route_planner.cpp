@@ -12,8 +12,8 @@ LatticeRoutePlanner::LatticeRoutePlanner(const Eigen::Vector3d& world_min, const
   request_.settings = settings;
 }
 
-std::optional<GlobalRoute> LatticeRoutePlanner::plan(const AircraftState& from, std::span<const Gate> gates,
-                                                     const SpaceQuery& known, double margin) {
+GlobalRoute LatticeRoutePlanner::plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known,
+                                      double margin) {
   GlobalPlanRequest request = request_;
   request.settings.clearance_margin = margin;
   request.start = {from.position, from.yaw, from.pitch};
@@ -23,13 +23,14 @@ std::optional<GlobalRoute> LatticeRoutePlanner::plan(const AircraftState& from, 
   stop.cancel = cancel_;
   results_.push_back(planner_.plan(request, stop));
   const GlobalPlanResult& result = results_.back();
-  if (result.status != SearchStatus::found) return std::nullopt;
   GlobalRoute route;
-  route.points = result.waypoints;
-  route.gate_points = result.gate_path_index;
   route.expanded = result.stats.expanded;
   route.revisited = result.stats.revisited;
   route.time_ms = result.time_ms;
+  route.found = result.status == SearchStatus::found;
+  if (!route.found) return route;
+  route.points = result.waypoints;
+  route.gate_points = result.gate_path_index;
   return route;
 }
 

@@ -1,5 +1,6 @@
 #include "slalom/planning/runtime/local_search_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace slalom::planning::runtime {
@@ -8,13 +9,14 @@ LocalSearchPlanner::LocalSearchPlanner(const PrimitiveTable& table, const Aircra
                                        const LocalSearchSettings& settings, std::uint64_t max_expansions)
     : table_(&table), limits_(limits), settings_(settings), max_expansions_(max_expansions) {}
 
-LocalPlan LocalSearchPlanner::plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) {
+LocalPlan LocalSearchPlanner::plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                                   unsigned effort) {
   const auto t0 = std::chrono::steady_clock::now();
   LocalSearchSettings settings = settings_;
   settings.margin = margin;
   planning::LocalPlanner search(*table_, known, limits_, settings);
   search.reset(from, goal);
-  const SearchStatus status = search.run(StopCondition::after_expansions(max_expansions_));
+  const SearchStatus status = search.run(StopCondition::after_expansions(max_expansions_ * std::max(effort, 1u)));
   LocalPlan out;
   out.found = status == SearchStatus::found;
   out.expanded = search.stats().expanded;

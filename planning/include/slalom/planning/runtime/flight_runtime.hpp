@@ -47,28 +47,37 @@ struct TrajectorySample {
   double yaw, pitch, roll;
 };
 
+// How the path that led through a gate was made: the local refinement's search, its analytic shot, the
+// runtime's come-around, or the global route as it was.
+enum class GateApproach { route, refined, shot, come_around };
+const char* to_string(GateApproach approach);
+
 struct GatePassage {
   std::size_t gate;
   double t;
   Eigen::Vector3d point;
   double offset;  // from the gate centre, m
   double angle;   // between flight direction and gate normal, radians
+  GateApproach approach = GateApproach::route;
+  std::size_t misses = 0;  // times the gate was missed before this passage
 };
 
 // One planning call of the flight.
 struct PlanEvent {
-  enum class Kind { global_initial, local_detour, local_gate, global_replan, emergency };
+  enum class Kind { global_initial, local_detour, local_gate, come_around, global_replan, emergency };
   Kind kind;
   double t;
   bool success;
-  std::size_t expanded;
+  std::size_t expanded;  // search expansions (found or not); for a come-around, the control steps it simulated
   double time_ms;
+  std::size_t gate;      // the next gate when it was made
 };
 const char* to_string(PlanEvent::Kind kind);
 
 struct RuntimeResult {
   FlightStatus status = FlightStatus::running;
   std::string reason;  // why it failed or went to the emergency plan
+  std::optional<std::size_t> failed_gate;  // the gate the flight ended at, when it did not pass them all
   std::vector<TrajectorySample> trajectory;
   std::vector<GatePassage> gates_passed;
   std::vector<PlanEvent> events;
@@ -96,36 +105,28 @@ class FlightRuntime {
 
   const RuntimeResult& result() const { return result_; }
   AircraftState state() const { return model_->state(); }
-  const std::vector<Eigen::Vector3d>& path() const { return path_; }  // what the guidance follows now
-  std::size_t next_gate() const { return next_gate_; }
-  const LoiterPlan& emergency_plan() const { return emergency_plan_; }
+  const std::vector<Eigen::Vector3d>& path() const { return f_.path; }  // what the guidance follows now
+  std::size_t next_gate() const { return f_.next_gate; }
+  const LoiterPlan& emergency_plan() const { return f_.emergency_plan; }
 
  private:
-  const SpaceQuery& known() const { return problem_.world->known(); }
-  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
-  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
-  double plan_margin() const { return settings_.clearance_margin + 0.5; }
-  void follow(std::vector<Eigen::Vector3d> points, std::vector<int> gate_tags);
-  bool plan_global(PlanEvent::Kind kind);
-  bool plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc, const Eigen::Vector3d& exit_direction);
-  // The first blocked stretch of path ahead: the path itself, or where the predicted track comes too close
-  // to an obstacle, or strays from the path (advisory: worth a local plan, not a replan).
-  struct Blockage {
-    double first, last;  // arc lengths on the path
-    bool advisory = false;
+  // What the flight is doing. Every path the guidance follows leads through the next gate (or is the
+  // emergency plan); the mode says how far its approach to that gate has been settled.
+  enum class Mode {
+    route,       // a global route: its predicted track is checked for straying; the gate approach is refined
+    route_kept,  // a stray plan failed: the route is kept unchecked for straying until the next global route
+    approach,    // a refined approach or a come-around leads to the next gate: nothing more to refine
+    emergency,   // flying the emergency plan to its end
   };
-  std::optional<Blockage> blocked_ahead();
-  std::optional<Blockage> predicted_trouble();
-  bool handle_blockage();
-  // One local plan past the blockage (a second, further subgoal if the first is not reached); true if one is followed.
-  bool plan_detour(const Blockage& blocked);
-  LocalGoal gate_goal(const Gate& gate) const;
-  void refine_gate();
-  void take_emergency(const std::string& reason);
-  void update_emergency();
-  void record_sample();
-  void finish(FlightStatus status, std::string reason = {});
-  std::optional<double> next_gate_arc() const;
+
+  // The next gate's attempts; reset when it is passed.
+  struct GateAttempt {
+    int refinements = 0;   // refinement searches on the current path
+    std::size_t misses = 0;
+    std::size_t replans = 0;  // global replans since the previous gate
+    GateApproach approach = GateApproach::route;  // of the current path
+    std::string last_failure;  // why the last approach plan failed (for the report)
+  };
 
   // The track the aircraft will fly on the current path: a copy of the model and the follower simulated
   // ahead. Exact while the path stays the same (the flight is deterministic), so it is only extended, and
@@ -140,6 +141,68 @@ class FlightRuntime {
     std::optional<PathFollower> follower;
   };
 
+  // Everything that belongs to one flight; reset() starts from a fresh one.
+  struct FlightState {
+    Mode mode = Mode::route;
+    std::size_t next_gate = 0;
+    GateAttempt gate;
+    std::vector<Eigen::Vector3d> path;  // what the guidance follows
+    std::vector<double> path_arc;       // arc length at each path point
+    std::vector<int> gate_tags;         // per path point: the gate it is the centre of, or -1
+    std::optional<PathFollower> follower;
+    std::size_t path_version = 0;  // counts follow() calls
+    std::size_t step_index = 0;    // control steps flown
+    TrackPrediction prediction;
+    struct {
+      double time = 0.0, progress = 0.0;
+    } watch;  // where the follower was on the path at the start of the stall check's window
+    double emergency_end_time = 0.0;
+    double max_time = 0.0;
+    double last_sample_time = 0.0;
+    double last_emergency_update = 0.0;
+    LoiterPlan emergency_plan;
+  };
+
+  const SpaceQuery& known() const { return problem_.world->known(); }
+  // Half a metre more than the blockage check demands: a fresh plan must not be blocked itself (the check
+  // walks 4 m chords of the dense path; voxel edges), or the same detour would be planned again and again.
+  double plan_margin() const { return settings_.clearance_margin + 0.5; }
+  const Gate& next_gate_ref() const { return problem_.gates[f_.next_gate]; }
+  void follow(std::vector<Eigen::Vector3d> points, std::vector<int> gate_tags);
+  bool plan_global(PlanEvent::Kind kind);
+  // A global replan from here; if none is found the emergency plan takes over with `reason`.
+  bool replan_or_emergency(const std::string& reason);
+  bool plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc, const Eigen::Vector3d& exit_direction,
+                  unsigned effort = 1);
+  // The first blocked stretch of path ahead: the path itself, or where the predicted track comes too close
+  // to an obstacle, or strays from the path (advisory: worth a local plan, not a replan).
+  struct Blockage {
+    double first, last;  // arc lengths on the path
+    bool advisory = false;
+  };
+  std::optional<Blockage> blocked_ahead();
+  std::optional<Blockage> predicted_trouble();
+  bool handle_blockage();
+  // One local plan past the blockage (a second, further subgoal if the first is not reached); true if one is followed.
+  bool plan_detour(const Blockage& blocked);
+  LocalGoal gate_goal(const Gate& gate) const;
+  void refine_gate();
+  // Out along the gate axis and back in: a Dubins-airplane path to a pose on the axis before the gate,
+  // flown by a copy of the model and checked (clear of known obstacles, passes the gate) before it is
+  // followed. True if one is followed.
+  bool come_around();
+  // A missed gate: escalates from a global replan to a larger refinement budget to the come-around, and
+  // ends the flight naming the gate when nothing gets through it.
+  void handle_miss();
+  bool stalled();
+  void fail_gate(const std::string& why);
+  void take_emergency(const std::string& reason);
+  void update_emergency();
+  void record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms);
+  void record_sample();
+  void finish(FlightStatus status, std::string reason = {});
+  std::optional<double> next_gate_arc() const;
+
   std::unique_ptr<AircraftModel> model_;
   GlobalRoutePlanner* global_;
   LocalPathPlanner* local_;
@@ -149,24 +212,7 @@ class FlightRuntime {
 
   RuntimeProblem problem_;
   RuntimeResult result_;
-  std::vector<Eigen::Vector3d> path_;
-  std::vector<double> path_arc_;  // arc length at each path point
-  std::vector<int> gate_tags_;  // per path point: the gate it is the centre of, or -1
-  std::optional<PathFollower> follower_;
-  std::size_t path_version_ = 0;  // counts follow() calls
-  bool check_astray_ = false;     // on a global route until a local plan was tried for it
-  std::size_t step_index_ = 0;    // control steps flown
-  TrackPrediction prediction_;
-  std::size_t next_gate_ = 0;
-  // Gate approaches tried for the next gate (refine_gate()); kGateApproachTries: done, or not wanted.
-  static constexpr int kGateApproachTries = 2;
-  int gate_approach_tries_ = 0;
-  bool flying_emergency_ = false;
-  double emergency_end_time_ = 0.0;
-  double max_time_ = 0.0;
-  double last_sample_time_ = 0.0;
-  double last_emergency_update_ = 0.0;
-  LoiterPlan emergency_plan_;
+  FlightState f_;
 };
 
 }  // namespace slalom::planning::runtime

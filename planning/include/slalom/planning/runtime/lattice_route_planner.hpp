@@ -18,8 +18,8 @@ class LatticeRoutePlanner final : public GlobalRoutePlanner {
                       const GlobalPlannerSettings& settings = {}, std::uint64_t max_expansions = 2'000'000);
 
   // `margin` replaces settings.clearance_margin.
-  std::optional<GlobalRoute> plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known,
-                                  double margin) override;
+  GlobalRoute plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known,
+                   double margin) override;
 
   const std::vector<GlobalPlanResult>& results() const { return results_; }
 

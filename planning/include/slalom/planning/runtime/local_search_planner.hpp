@@ -15,7 +15,8 @@ class LocalSearchPlanner final : public LocalPathPlanner {
   LocalSearchPlanner(const PrimitiveTable& table, const AircraftLimits& limits, const LocalSearchSettings& settings = {},
                      std::uint64_t max_expansions = 2500);
 
-  LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) override;
+  LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                 unsigned effort) override;
 
  private:
   const PrimitiveTable* table_;

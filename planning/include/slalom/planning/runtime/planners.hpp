@@ -9,7 +9,6 @@
 
 #include <array>
 #include <cstddef>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,6 +19,7 @@ namespace slalom::planning::runtime {
 
 // A global plan from the aircraft through the remaining gates, as a polyline to follow.
 struct GlobalRoute {
+  bool found = false;                    // false: no route over the known map (the rest but `expanded` empty)
   std::vector<Eigen::Vector3d> points;   // starts at or near the aircraft
   std::vector<std::size_t> gate_points;  // per remaining gate, in order: the index of its point in `points`
   std::size_t expanded = 0;
@@ -30,14 +30,15 @@ struct GlobalRoute {
 class GlobalRoutePlanner {
  public:
   virtual ~GlobalRoutePlanner() = default;
-  // nullopt when no route exists over the known map. Every route segment keeps `margin` from known
-  // obstacles (as LocalPathPlanner::plan).
-  virtual std::optional<GlobalRoute> plan(const AircraftState& from, std::span<const Gate> gates,
-                                          const SpaceQuery& known, double margin) = 0;
+  // Every route segment keeps `margin` from known obstacles (as LocalPathPlanner::plan). A failed search
+  // still reports the expansions it spent.
+  virtual GlobalRoute plan(const AircraftState& from, std::span<const Gate> gates, const SpaceQuery& known,
+                           double margin) = 0;
 };
 
 struct LocalPlan {
   bool found = false;
+  bool shot = false;                        // found: its last piece is an analytic shot to the goal
   std::vector<AircraftState> states;        // primitive end states from the start to the goal region
   std::vector<Eigen::Vector3d> points;      // the path to fly, densely (every primitive point), from the start
   std::vector<std::array<Eigen::Vector3d, 2>> tree;  // motion-tree edges (parent end, child end), for the GUI
@@ -48,8 +49,10 @@ struct LocalPlan {
 class LocalPathPlanner {
  public:
   virtual ~LocalPathPlanner() = default;
-  // Every point of a found path keeps `margin` clearance in `known`.
-  virtual LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) = 0;
+  // Every point of a found path keeps `margin` clearance in `known`. `effort` multiplies the planner's
+  // own search budget (the runtime raises it for a gate it has missed).
+  virtual LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                         unsigned effort) = 0;
 };
 
 }  // namespace slalom::planning::runtime
