@@ -18,6 +18,9 @@ std::uint64_t cell(double value, double origin, double size) {
 }  // namespace
 
 std::uint64_t LocalProblem::key(const State& s) const {
+  // The shot's end is a node of its own, never merged with a primitive's end in the same cell: pitch
+  // bins fill the low byte up to 180 / pitch_bin_deg, never 0xff at sane bin sizes.
+  if (s.shot != nullptr) return 0xffu;
   const Eigen::Vector3d& p = s.aircraft.position;
   const double yaw = s.aircraft.yaw - 2 * std::numbers::pi * std::floor(s.aircraft.yaw / (2 * std::numbers::pi));
   const auto yaw_bin = static_cast<std::uint64_t>(yaw / (settings_.yaw_bin_deg * kDeg)) & 0xffu;
@@ -39,9 +42,23 @@ bool LocalProblem::primitive_free(const PrimitivePlacement& place, const MotionP
   return space_->segment_free(previous, place.point(m.end.position), settings_.margin);
 }
 
+bool LocalProblem::shot_due() const {
+  if (model_ == nullptr || settings_.shot_interval <= 0 || shot_) return false;
+  return expansions_++ % static_cast<std::uint64_t>(settings_.shot_interval) == 0;
+}
+
+const AnalyticShot* LocalProblem::try_shot(const AircraftState& from) const {
+  ++shots_tried_;
+  AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin);
+  if (!shot.accepted()) return nullptr;
+  shot_ = std::move(shot);
+  return &*shot_;
+}
+
 LocalProblem::LocalProblem(const PrimitiveTable& table, const SpaceQuery& space, const AircraftLimits& limits,
-                           const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal)
-    : table_(&table), space_(&space), limits_(limits), settings_(settings), start_(start), goal_(goal) {
+                           const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal,
+                           const AircraftModel* model)
+    : table_(&table), space_(&space), limits_(limits), settings_(settings), start_(start), goal_(goal), model_(model) {
   // A point of a primitive is at most its arc length from the start; 1 % for rounding.
   double longest = 0.0;
   for (int r = 0; r < table.roll_bins().count(); ++r)
@@ -54,13 +71,23 @@ LocalPlanner::LocalPlanner(const PrimitiveTable& table, const SpaceQuery& space,
                            const LocalSearchSettings& settings)
     : table_(&table), space_(&space), limits_(limits), settings_(settings) {}
 
+LocalPlanner::LocalPlanner(const PrimitiveTable& table, const SpaceQuery& space, const AircraftModel& model,
+                           const LocalSearchSettings& settings)
+    : table_(&table), space_(&space), limits_(model.limits()), settings_(settings), model_(&model) {}
+
 void LocalPlanner::reset(const AircraftState& start, const LocalGoal& goal) {
-  problem_ = std::make_unique<LocalProblem>(*table_, *space_, limits_, settings_, start, goal);
+  problem_ = std::make_unique<LocalProblem>(*table_, *space_, limits_, settings_, start, goal, model_);
   search_.reset(*problem_, settings_.weights);
+}
+
+const AnalyticShot* LocalPlanner::goal_shot() const {
+  if (search_.status() != SearchStatus::found) return nullptr;
+  return search_.node(search_.goal_node()).state.shot;
 }
 
 std::vector<Eigen::Vector3d> LocalPlanner::primitive_points(std::uint32_t node) const {
   const Node& n = search_.node(node);
+  if (n.state.shot != nullptr) return n.state.shot->points;
   if (n.parent == SearchEvent::kNoNode || n.state.primitive == nullptr) return {n.state.aircraft.position};
   const AircraftState& from = search_.node(n.parent).state.aircraft;
   std::vector<Eigen::Vector3d> out{from.position};
@@ -89,6 +116,7 @@ double LocalPlanner::path_length() const {
   for (const std::uint32_t i : search_.path()) {
     const LocalState& s = search_.node(i).state;
     if (s.primitive != nullptr) length += s.primitive->length;
+    if (s.shot != nullptr) length += s.shot->flown_length();
   }
   return length;
 }

@@ -1,3 +1,4 @@
+#include "slalom/planning/analytic_shot.hpp"
 #include "slalom/planning/dubins_airplane.hpp"
 #include "slalom/planning/local_heuristics.hpp"
 #include "slalom/planning/local_search.hpp"
@@ -246,6 +247,146 @@ TEST(LocalSearch, FigEightHTwoClimbsStraightOverWhereHOneTurnsAround) {
   EXPECT_LT(passage[LocalHeuristic::h2].lateral_m, 0.25 * limits.min_turn_radius);
   EXPECT_GT(passage[LocalHeuristic::h1].turn_deg, 150.0);
   EXPECT_GT(passage[LocalHeuristic::h1].lateral_m, limits.min_turn_radius);
+}
+
+// Every flown stretch keeps `margin` from the boxes, checked densely here and not through the shot's calls.
+void expect_clear(const BoxWorld& space, const std::vector<Eigen::Vector3d>& pts, double margin) {
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    for (int k = 0; k <= 10; ++k)
+      ASSERT_GE(space.clearance(pts[i - 1] + (pts[i] - pts[i - 1]) * (k / 10.0), margin), margin * (1 - 1e-9));
+}
+
+TEST(AnalyticShot, IsFlownByTheModelIntoTheGoalRegion) {
+  const BoxWorld space({-200, -200, 0}, {200, 200, 100});
+  const PointMassModel model(kLimits);
+  LocalGoal goal;
+  goal.pose = {{90, 50, 70}, std::numbers::pi / 2, 0.0};
+  const AnalyticShot shot = fly_analytic_shot(model, level_start(), goal, space, 1.0);
+  ASSERT_EQ(shot.outcome, ShotOutcome::accepted);
+  EXPECT_TRUE(goal.contains({shot.end().position, shot.end().yaw, shot.end().pitch}));
+  // Flown, not drawn: the states are the model's, a control step apart, at its airspeed.
+  for (std::size_t i = 1; i < shot.flown.size(); ++i) {
+    EXPECT_NEAR(shot.flown[i].time - shot.flown[i - 1].time, 0.1, 1e-9);
+    EXPECT_NEAR((shot.flown[i].position - shot.flown[i - 1].position).norm(), 0.2, 1e-3);
+  }
+  EXPECT_EQ(shot.points.front(), level_start().position);
+  EXPECT_EQ(shot.points.back(), shot.end().position);
+  // It flies the curve: its length is that of the Dubins-airplane path to within the goal's radius.
+  EXPECT_NEAR(shot.flown_length(), shot.path.length(), goal.position_tolerance + 0.5);
+  expect_clear(space, shot.points, 1.0);
+}
+
+TEST(AnalyticShot, ThroughAnObstacleIsRejected) {
+  const PointMassModel model(kLimits);
+  LocalGoal goal;
+  goal.pose = {{90, 50, 70}, std::numbers::pi / 2, 0.0};
+  const BoxWorld free_space({-200, -200, 0}, {200, 200, 100});
+  const AnalyticShot clear = fly_analytic_shot(model, level_start(), goal, free_space, 1.0);
+  ASSERT_TRUE(clear.accepted());
+  // A 4 m box on the middle of the path, then one 1.5 m beside it (inside the 2 m margin, outside 1 m).
+  const Eigen::Vector3d middle = clear.path.at(0.5 * clear.path.length()).position;
+  const Eigen::Vector3d half(2, 2, 2);
+  const BoxWorld blocked({-200, -200, 0}, {200, 200, 100}, {{middle - half, middle + half}});
+  EXPECT_EQ(fly_analytic_shot(model, level_start(), goal, blocked, 1.0).outcome, ShotOutcome::blocked);
+  const Eigen::Vector3d beside = middle + Eigen::Vector3d(0, 0, 3.5);
+  const BoxWorld near({-200, -200, 0}, {200, 200, 100}, {{beside - half, beside + half}});
+  EXPECT_EQ(fly_analytic_shot(model, level_start(), goal, near, 2.0).outcome, ShotOutcome::blocked);
+  EXPECT_TRUE(fly_analytic_shot(model, level_start(), goal, near, 0.5).accepted());
+}
+
+TEST(AnalyticShot, AFlightThatMissesTheGoalRegionIsRejected) {
+  // A half turn at Rh,min straight into the goal: the follower's roll lag cuts inside the last arc, and
+  // a 0.2 m goal ball is not entered (checked here over every flown state).
+  const BoxWorld space({-200, -200, 0}, {200, 200, 100});
+  const PointMassModel model(kLimits);
+  LocalGoal goal;
+  goal.pose = {{10, 40, 50}, std::numbers::pi, 0.0};
+  goal.position_tolerance = 0.2;
+  const AnalyticShot shot = fly_analytic_shot(model, level_start(), goal, space, 1.0);
+  EXPECT_EQ(shot.outcome, ShotOutcome::missed_goal);
+  for (const AircraftState& s : shot.flown) EXPECT_FALSE(goal.contains({s.position, s.yaw, s.pitch}));
+  // With the default 3 m ball the same shot arrives.
+  goal.position_tolerance = 3.0;
+  EXPECT_TRUE(fly_analytic_shot(model, level_start(), goal, space, 1.0).accepted());
+}
+
+// Gate poses as the runtime meets them, not on the primitive lattice: 60-150 m ahead (bearing within
+// 80 degrees), a height change up to 0.4 of the distance, any yaw, pitch up to 20 degrees.
+std::vector<LocalGoal> gate_poses(std::uint64_t seed, int count) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> d(60, 150), bearing(-80, 80), rise(-0.4, 0.4), yaw(-180, 180), pitch(-20, 20);
+  constexpr double kDeg = std::numbers::pi / 180;
+  std::vector<LocalGoal> out;
+  for (int i = 0; i < count; ++i) {
+    const double r = d(rng), b = bearing(rng) * kDeg;
+    LocalGoal g;
+    g.pose = {level_start().position + Eigen::Vector3d(r * std::cos(b), r * std::sin(b), rise(rng) * r), yaw(rng) * kDeg,
+              pitch(rng) * kDeg};
+    out.push_back(g);
+  }
+  return out;
+}
+
+TEST(LocalSearch, ShotsReachGatePosesThatPrimitivesAloneMiss) {
+  const BoxWorld space({-500, -500, -500}, {500, 500, 500});
+  const PointMassModel model(kLimits);
+  LocalSearchSettings without;
+  without.shot_interval = 0;
+  LocalPlanner primitives(table(), space, model, without);
+  LocalPlanner shots(table(), space, model);
+  const auto goals = gate_poses(91, 100);
+  int found_without = 0, found_with = 0, only_with = 0;
+  for (const LocalGoal& goal : goals) {
+    primitives.reset(level_start(), goal);
+    shots.reset(level_start(), goal);
+    const bool a = primitives.run(StopCondition::after_expansions(2500)) == SearchStatus::found;
+    const bool b = shots.run(StopCondition::after_expansions(2500)) == SearchStatus::found;
+    found_without += a;
+    found_with += b;
+    only_with += b && !a;
+    if (!b) continue;
+    const AircraftState end = shots.path().back();
+    EXPECT_TRUE(goal.contains({end.position, end.yaw, end.pitch}));
+    const auto pts = shots.path_points();
+    EXPECT_EQ(pts.front(), level_start().position);
+    EXPECT_EQ(pts.back(), end.position);
+  }
+  std::cout << "gate poses: " << found_without << " / 100 without shots, " << found_with << " / 100 with, "
+            << only_with << " only with\n";
+  EXPECT_GE(found_with, 95);
+  EXPECT_GE(only_with, 20);
+  EXPECT_LE(found_without, 80);
+}
+
+TEST(LocalSearch, TheShotIsANodeOfTheTrace) {
+  const BoxWorld space({-200, -200, 0}, {200, 200, 100});
+  const PointMassModel model(kLimits);
+  LocalPlanner planner(table(), space, model);
+  SearchTrace trace;
+  planner.set_trace(&trace);
+  LocalGoal goal;
+  goal.pose = {{100, -30, 60}, -2.0, 0.1};
+  planner.reset(level_start(), goal);
+  ASSERT_EQ(planner.run(), SearchStatus::found);
+  const AnalyticShot* shot = planner.goal_shot();
+  ASSERT_NE(shot, nullptr);
+  EXPECT_GE(planner.shots_tried(), 1u);
+  const std::uint32_t goal_node = planner.path_nodes().back();
+  EXPECT_EQ(planner.nodes()[goal_node].state.shot, shot);
+  EXPECT_EQ(planner.primitive_points(goal_node), shot->points);
+  // Opened when it was flown, closed (the goal test) when expanded, and the last node of the path.
+  auto has = [&](SearchEventKind kind) {
+    return std::any_of(trace.begin(), trace.end(), [&](const SearchEvent& e) { return e.kind == kind && e.node == goal_node; });
+  };
+  EXPECT_TRUE(has(SearchEventKind::opened));
+  EXPECT_TRUE(has(SearchEventKind::closed));
+  EXPECT_TRUE(has(SearchEventKind::path));
+  // The path's length is its primitives' plus the shot's, and the polyline ends with the shot's points.
+  double length = 0;
+  for (const std::uint32_t i : planner.path_nodes())
+    if (const auto* m = planner.nodes()[i].state.primitive) length += m->length;
+  EXPECT_NEAR(planner.path_length(), length + shot->flown_length(), 1e-9);
+  EXPECT_EQ(planner.path_points().back(), shot->end().position);
 }
 
 }  // namespace

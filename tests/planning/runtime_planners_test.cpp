@@ -24,7 +24,7 @@ Flight fly(test::ShapeWorld& world, const std::vector<runtime::Gate>& gates) {
   const PointMassModel model(kLimits);
   const PrimitiveTable table = generate_primitives(model);
   runtime::LatticeRoutePlanner global(world.min, world.max, kLimits);
-  runtime::LocalSearchPlanner local(table, kLimits);
+  runtime::LocalSearchPlanner local(table, model);
   runtime::FlightRuntime flight(model, global, local);
   runtime::RuntimeProblem problem;
   problem.start.position = {40, 40, 60};

@@ -4,15 +4,15 @@
 
 namespace slalom::planning::runtime {
 
-LocalSearchPlanner::LocalSearchPlanner(const PrimitiveTable& table, const AircraftLimits& limits,
+LocalSearchPlanner::LocalSearchPlanner(const PrimitiveTable& table, const AircraftModel& model,
                                        const LocalSearchSettings& settings, std::uint64_t max_expansions)
-    : table_(&table), limits_(limits), settings_(settings), max_expansions_(max_expansions) {}
+    : table_(&table), model_(&model), settings_(settings), max_expansions_(max_expansions) {}
 
 LocalPlan LocalSearchPlanner::plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin) {
   const auto t0 = std::chrono::steady_clock::now();
   LocalSearchSettings settings = settings_;
   settings.margin = margin;
-  planning::LocalPlanner search(*table_, known, limits_, settings);
+  planning::LocalPlanner search(*table_, known, *model_, settings);
   search.reset(from, goal);
   const SearchStatus status = search.run(StopCondition::after_expansions(max_expansions_));
   LocalPlan out;

@@ -31,7 +31,7 @@ FlightSession::FlightSession(const scene::Course& course, const std::filesystem:
       table_(planning::generate_primitives(*model_)),
       world_(std::make_unique<InjectableWorld>(scene::Environment(course, course_dir, options.environment))),
       global_(course.world.min, course.world.max, model_->limits(), options.global),
-      local_(table_, model_->limits()),
+      local_(table_, *model_),
       runtime_(*model_, global_, local_, options.runtime) {
   runtime_.reset(scene::runtime_problem(course_, *world_));
   sensed_ = sensed_count(course_, *world_);  // what the first sensing at the start found

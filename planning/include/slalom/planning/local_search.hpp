@@ -1,6 +1,8 @@
 #pragma once
 
 #include "slalom/planning/aircraft_limits.hpp"
+#include "slalom/planning/aircraft_model.hpp"
+#include "slalom/planning/analytic_shot.hpp"
 #include "slalom/planning/local_goal.hpp"
 #include "slalom/planning/local_heuristics.hpp"
 #include "slalom/planning/motion_primitive.hpp"
@@ -9,6 +11,7 @@
 #include "slalom/planning/space_query.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -24,24 +27,33 @@ struct LocalSearchSettings {
   double yaw_bin_deg = 5.0;   // yaw bins over a full turn
   double pitch_bin_deg = 5.0; // pitch bins over [-90, 90] degrees
   double margin = 0.0;        // m of clearance every primitive segment must keep from obstacles
+  // Analytic expansion (analytic_shot.hpp): a shot to the goal pose from the root and from every
+  // `shot_interval`-th expanded node after it; 0: none. Needs the planner built with a model.
+  int shot_interval = 10;
 };
 
-// A node of the motion tree: the aircraft state at the end of the primitive that led there.
+// A node of the motion tree: the aircraft state at the end of the primitive (or of the analytic shot)
+// that led there.
 struct LocalState {
   AircraftState aircraft;
-  const MotionPrimitive* primitive = nullptr;  // into the table; nullptr at the root
+  const MotionPrimitive* primitive = nullptr;  // into the table; nullptr at the root and after a shot
+  const AnalyticShot* shot = nullptr;          // the problem's accepted shot
 
   Pose pose() const { return {aircraft.position, aircraft.yaw, aircraft.pitch}; }
 };
 
 // The graph BestFirstSearch walks: successors are the table's primitives for the state's roll and pitch,
-// placed at its position and yaw, kept when every segment between consecutive points is free.
+// placed at its position and yaw, kept when every segment between consecutive points is free; and, every
+// shot_interval expansions (the root first), the analytic shot to the goal when `model` flies it there
+// clear of obstacles. The shot's end lies in the goal region, so the search ends when it is expanded.
 class LocalProblem {
  public:
   using State = LocalState;
 
+  // `model` (nullptr: no shots) is borrowed.
   LocalProblem(const PrimitiveTable& table, const SpaceQuery& space, const AircraftLimits& limits,
-               const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal);
+               const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal,
+               const AircraftModel* model = nullptr);
 
   State start() const { return {start_, nullptr}; }
   bool start_valid() const { return space_->point_free(start_.position); }
@@ -55,6 +67,9 @@ class LocalProblem {
 
   template <class Sink>
   void for_each_successor(const State& s, Sink&& sink) const {
+    if (shot_due()) {
+      if (const AnalyticShot* shot = try_shot(s.aircraft)) sink(State{shot->end(), nullptr, shot}, shot->flown_length());
+    }
     const PrimitivePlacement place(s.aircraft);
     const auto& primitives = table_->at(s.aircraft.roll, s.aircraft.pitch);
     // Every point of a primitive lies within its length of the start: one clearance query clears them
@@ -66,9 +81,14 @@ class LocalProblem {
   }
 
   const LocalGoal& goal() const { return goal_; }
+  std::uint64_t shots_tried() const { return shots_tried_; }
 
  private:
   bool primitive_free(const PrimitivePlacement& place, const MotionPrimitive& m, const Eigen::Vector3d& from) const;
+  // Counts the expansion; true when a shot is due at it (none once one was accepted: the search ends when
+  // it expands that goal node, and a second shot would only cost time).
+  bool shot_due() const;
+  const AnalyticShot* try_shot(const AircraftState& from) const;
 
   const PrimitiveTable* table_;
   const SpaceQuery* space_;
@@ -77,17 +97,27 @@ class LocalProblem {
   AircraftState start_;
   LocalGoal goal_;
   double reach_;  // radius around a start holding every primitive point, plus the margin
+  const AircraftModel* model_;
+  // The search calls for_each_successor once per expansion: the shot schedule and the accepted shot (a
+  // state points to it) are per-query bookkeeping of that const call.
+  mutable std::uint64_t expansions_ = 0;
+  mutable std::uint64_t shots_tried_ = 0;
+  mutable std::optional<AnalyticShot> shot_;
 };
 
 // The local runtime planner (paper §V): a best-first search over motion primitives from the aircraft's
 // state to a goal region. Steppable and observable: reset/step/run, the motion tree (nodes with parents
 // and the primitive that reached each), the open queue, stats and an event trace. On failure path() is
-// the best partial path (the node of lowest heuristic). The table and the space are borrowed.
+// the best partial path (the node of lowest heuristic). The table, the space and the model are borrowed.
 class LocalPlanner {
  public:
   using Node = SearchNode<LocalState>;
 
+  // Motion primitives only: no model to fly analytic shots.
   LocalPlanner(const PrimitiveTable& table, const SpaceQuery& space, const AircraftLimits& limits,
+               const LocalSearchSettings& settings = {});
+  // With analytic shots flown by `model` (settings.shot_interval); limits are the model's.
+  LocalPlanner(const PrimitiveTable& table, const SpaceQuery& space, const AircraftModel& model,
                const LocalSearchSettings& settings = {});
 
   void reset(const AircraftState& start, const LocalGoal& goal);
@@ -100,11 +130,15 @@ class LocalPlanner {
   std::vector<std::uint32_t> open_nodes() const { return search_.open_nodes(); }
   std::uint32_t best_node() const { return search_.best_node(); }
   const LocalSearchSettings& settings() const { return settings_; }
+  std::uint64_t shots_tried() const { return problem_ ? problem_->shots_tried() : 0; }
+  // The analytic shot that ends the found path, if one does.
+  const AnalyticShot* goal_shot() const;
   // Record events into `trace` (nullptr: none) from the next reset() on.
   void set_trace(SearchTrace* trace) { search_.set_trace(trace); }
 
   // The world points of the primitive that reached `node`: its parent's position, the middle points,
-  // its own position (just the position for the root). What the GUI draws for the motion tree.
+  // its own position (just the position for the root; the flown points for a shot). What the GUI draws
+  // for the motion tree.
   std::vector<Eigen::Vector3d> primitive_points(std::uint32_t node) const;
 
   // Root to goal when found, else root to the best partial end.
@@ -118,6 +152,7 @@ class LocalPlanner {
   const SpaceQuery* space_;
   AircraftLimits limits_;
   LocalSearchSettings settings_;
+  const AircraftModel* model_ = nullptr;
   std::unique_ptr<LocalProblem> problem_;  // the search keeps a pointer: a stable address
   BestFirstSearch<LocalProblem> search_;
 };
