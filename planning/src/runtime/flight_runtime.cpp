@@ -1,6 +1,6 @@
 #include "slalom/planning/runtime/flight_runtime.hpp"
 
-#include "slalom/planning/dubins.hpp"
+#include "slalom/planning/analytic_shot.hpp"
 #include "slalom/planning/dubins_airplane.hpp"
 
 #include <algorithm>
@@ -24,42 +24,6 @@ std::vector<double> arc_lengths(const std::vector<Eigen::Vector3d>& points) {
 
 Pose pose_along(const Eigen::Vector3d& position, const Eigen::Vector3d& direction) {
   return {position, std::atan2(direction.y(), direction.x()), std::asin(std::clamp(direction.normalized().z(), -1.0, 1.0))};
-}
-
-// A Dubins-airplane path sampled every `step` metres: the horizontal Dubins path at Rh,min, after as many
-// full turns on the start's circle as the climb at mu_max needs, with the height spread evenly.
-std::vector<Pose> dubins_airplane_points(const Pose& from, const Pose& to, const AircraftLimits& limits, double step) {
-  const double r = limits.min_turn_radius;
-  const DubinsPath path = shortest_dubins_path({from.position.x(), from.position.y(), from.yaw},
-                                               {to.position.x(), to.position.y(), to.yaw}, r);
-  const double dz = to.position.z() - from.position.z();
-  const double circle = 2 * std::numbers::pi * r;
-  double loops = 0.0;
-  while (std::abs(dz) > (path.length() + loops) * std::tan(limits.max_climb)) loops += circle;
-  const double total = path.length() + loops;
-  const double turn = path.word == DubinsWord::RSR || path.word == DubinsWord::RSL || path.word == DubinsWord::RLR ? -1.0 : 1.0;
-  const Eigen::Vector2d p0 = from.position.head<2>();
-  const Eigen::Vector2d centre = p0 + turn * r * Eigen::Vector2d(-std::sin(from.yaw), std::cos(from.yaw));
-  const double pitch = std::atan2(dz, total);
-  std::vector<Pose> out;
-  for (double s = 0.0;; s = std::min(s + step, total)) {
-    Pose pose;
-    if (s < loops) {
-      const double a = turn * s / r;
-      const Eigen::Vector2d d = p0 - centre;
-      pose.position.head<2>() = centre + Eigen::Vector2d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y());
-      pose.yaw = from.yaw + a;
-    } else {
-      const Pose2D h = path.at(s - loops);
-      pose.position.head<2>() = Eigen::Vector2d(h.x, h.y);
-      pose.yaw = h.yaw;
-    }
-    pose.position.z() = from.position.z() + dz * (total > 0 ? s / total : 1.0);
-    pose.pitch = pitch;
-    out.push_back(pose);
-    if (s >= total) break;
-  }
-  return out;
 }
 
 }  // namespace
@@ -458,61 +422,55 @@ void FlightRuntime::refine_gate() {
 
 bool FlightRuntime::come_around() {
   // Candidates, in order: straight on for 0 or 2 Rh,min (out along the axis when the gate was just
-  // missed), then a Dubins-airplane path at 1.1 Rh,min (the follower's slack) to the gate axis 2, 3.5 or
-  // 5 Rh,min before the gate, then straight through the centre and Rh,min/2 beyond. Each is flown by a
-  // copy of the model and the follower; the first that stays clear of known obstacles (half the margin,
-  // as the predicted track) and passes the gate is followed, with the old path beyond the gate.
+  // missed), then the analytic shot (fly_analytic_shot: a Dubins-airplane path flown by a copy of the
+  // model, kept when the flight keeps the plans' margin) to the gate axis 2, 3.5 or 5 Rh,min before the
+  // gate, aligned and on the axis as closely as the refinement's goal; from there straight through the
+  // centre and Rh,min/2 beyond, a stretch that must be free too. The first candidate that gets there is
+  // followed, with the old path beyond the gate.
   const auto t0 = std::chrono::steady_clock::now();
   const Gate& gate = next_gate_ref();
-  const AircraftLimits limits = model_->limits();
-  const double rh = limits.min_turn_radius;
-  const double near = 0.5 * settings_.clearance_margin;
-  const AircraftState now = model_->state();
-  const Pose heading{now.position, now.yaw, 0.0};
-  AircraftLimits wide = limits;
-  wide.min_turn_radius = 1.1 * rh;
-  const Pose entry_pose = pose_along(gate.position, gate.normal);
-  std::size_t simulated = 0;
+  const double rh = model_->limits().min_turn_radius;
+  const double angle = 0.5 * problem_.align_tolerance;
+  const AircraftState start = model_->state();
+  AnalyticShotSettings shot_settings;
+  shot_settings.control_step = settings_.control_step;
+  std::size_t flown = 0;
   std::optional<std::vector<Eigen::Vector3d>> found;
   for (const double run_out : {0.0, 2.0}) {
-    for (const double before : {2.0, 3.5, 5.0}) {
-      if (found) break;
-      Pose from = heading;
-      from.position += run_out * rh * heading.direction();
-      Pose entry = entry_pose;
-      entry.position -= before * rh * gate.normal;
-      std::vector<Eigen::Vector3d> points{now.position};
-      for (const Pose& p : dubins_airplane_points(from, entry, wide, 2.0)) points.push_back(p.position);
-      points.push_back(gate.position);
-      const std::size_t gate_index = points.size() - 1;
-      points.push_back(gate.position + 0.5 * rh * gate.normal);
-      const bool clear = std::all_of(points.begin(), points.end(),
-                                     [&](const Eigen::Vector3d& x) { return known().clearance(x, near) >= near; });
-      if (!clear) continue;
-      // Fly it: at most twice its length's time.
-      const std::unique_ptr<AircraftModel> model = model_->clone();
-      PathFollower follower(guidance_, points);
-      const double arc_to_gate = arc_lengths(points)[gate_index];
-      const auto max_steps = static_cast<std::size_t>(2.0 * arc_to_gate / limits.speed / settings_.control_step) + 50;
-      bool passed = false;
-      for (std::size_t k = 0; k < max_steps && !passed; ++k) {
-        const Eigen::Vector3d a = model->state().position;
-        model->advance(follower.command(model->state()), settings_.control_step);
-        const Eigen::Vector3d b = model->state().position;
-        ++simulated;
-        if (known().clearance(b, near) < near) break;
-        const auto crossing = cross_gate(gate, a, b, problem_.align_tolerance, 3.0 * gate.radius);
-        if (crossing && !crossing->passed) break;
-        passed = crossing.has_value();
+    std::vector<Eigen::Vector3d> points{start.position};
+    AircraftState from = start;
+    if (run_out > 0.0) {
+      const Eigen::Vector3d end = start.position + run_out * rh * Pose{start.position, start.yaw, 0.0}.direction();
+      if (!known().segment_free(start.position, end, plan_margin())) continue;
+      const auto model = model_->clone();
+      PathFollower straight(guidance_, {start.position, end});
+      while (!straight.finished() && flown < 100'000) {
+        model->advance(straight.command(model->state()), settings_.control_step);
+        points.push_back(model->state().position);
+        ++flown;
       }
-      if (passed) found = std::move(points);
+      from = model->state();
     }
+    for (const double before : {2.0, 3.5, 5.0}) {
+      const Eigen::Vector3d entry = gate.position - before * rh * gate.normal;
+      const Eigen::Vector3d beyond = gate.position + 0.5 * rh * gate.normal;
+      if (!known().segment_free(entry, beyond, plan_margin())) continue;
+      const LocalGoal goal{pose_along(entry, gate.normal), 0.4 * gate.radius, angle, angle};
+      const AnalyticShot shot = fly_analytic_shot(*model_, from, goal, known(), plan_margin(), shot_settings);
+      flown += shot.flown.size();
+      if (!shot.accepted()) continue;
+      points.insert(points.end(), shot.points.begin() + 1, shot.points.end());
+      points.push_back(gate.position);
+      points.push_back(beyond);
+      found = std::move(points);
+      break;
+    }
+    if (found) break;
   }
-  const double ms = elapsed_ms(t0);
-  record_event(PlanEvent::Kind::come_around, found.has_value(), simulated, ms);
-  result_.local_time_ms += ms;
+  record_event(PlanEvent::Kind::come_around, found.has_value(), flown, elapsed_ms(t0));
+  result_.local_time_ms += result_.events.back().time_ms;
   if (!found) {
-    f_.gate.last_failure = "no come-around is clear of obstacles and passes it";
+    f_.gate.last_failure = "no come-around is clear of obstacles and reaches its axis";
     return false;
   }
   std::vector<Eigen::Vector3d> points = std::move(*found);

@@ -26,6 +26,8 @@ LocalPlan LocalSearchPlanner::plan(const AircraftState& from, const LocalGoal& g
   if (out.found) {
     out.states = search.path();
     out.points = search.path_points();
+    const auto path = search.path_nodes();
+    out.shot = !path.empty() && nodes[path.back()].state.shot != nullptr;
   }
   out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
