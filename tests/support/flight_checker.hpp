@@ -7,7 +7,6 @@
 #include "slalom/scene/course.hpp"
 
 #include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,11 +25,11 @@ struct TrajectorySample {
   Eigen::Vector3d p;
 };
 
-inline std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& file) {
-  std::ifstream in(file);
+// trajectory.csv's rows; std::runtime_error if the header is not course-format.md's.
+inline std::vector<TrajectorySample> parse_trajectory(std::istream& in, const std::string& name) {
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "t,x,y,z,yaw_deg,pitch_deg,roll_deg") << file;
+  if (line != "t,x,y,z,yaw_deg,pitch_deg,roll_deg") throw std::runtime_error(name + ": unexpected header '" + line + "'");
   std::vector<TrajectorySample> out;
   while (std::getline(in, line)) {
     std::replace(line.begin(), line.end(), ',', ' ');
@@ -39,6 +39,11 @@ inline std::vector<TrajectorySample> read_trajectory(const std::filesystem::path
     out.push_back(s);
   }
   return out;
+}
+
+inline std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return parse_trajectory(in, file.string());
 }
 
 // What the flown path must respect, and how closely.
@@ -59,6 +64,7 @@ struct FlightLimits {
 
 struct FlightCheck {
   std::size_t gates_passed = 0;
+  double length_to_last_gate = 0.0;  // flown, from the first sample to the last gate's crossing (all passed)
   std::vector<std::string> violations;
 };
 
@@ -75,6 +81,7 @@ inline FlightCheck check_flight(const scene::Course& course, const std::vector<T
     if (check.violations.size() < 10) check.violations.push_back(std::move(what));
   };
   std::size_t next = 0;
+  double length = 0.0;
   for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
     const TrajectorySample& s0 = samples[i];
     const TrajectorySample& s1 = samples[i + 1];
@@ -99,9 +106,12 @@ inline FlightCheck check_flight(const scene::Course& course, const std::vector<T
       if (h0 < 0 && h1 >= 0) {
         const Eigen::Vector3d x = s0.p + d * (-h0 / (h1 - h0));
         const double angle = std::acos(std::clamp(d.normalized().dot(n), -1.0, 1.0));
-        if ((x - g.position).norm() <= g.radius && angle <= course.align_tolerance_deg * kDeg) ++next;
+        if ((x - g.position).norm() <= g.radius && angle <= course.align_tolerance_deg * kDeg &&
+            ++next == course.gates.size())
+          check.length_to_last_gate = length + (x - s0.p).norm();
       }
     }
+    length += d.norm();
   }
   // Horizontal turn radius from the circumcircle of samples ~2 s apart (noise of one sample averages out).
   for (std::size_t i = 4; i + 4 < samples.size(); i += 2) {

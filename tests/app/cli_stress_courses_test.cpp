@@ -1,0 +1,84 @@
+// `slalom plan` on the stress courses of issue 12 (tests/support/stress_course_generator.hpp, the first 60
+// of the 200 that `slalom-bench courses` flies), two at a time: each written as a course file, flown by the
+// CLI, and its trajectory.csv checked by the independent flight checker. Any invalid flight fails.
+#include "../support/flight_checker.hpp"
+#include "../support/run_command.hpp"
+#include "../support/stress_course_generator.hpp"
+
+#include "slalom/scene/course_io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Under AddressSanitizer (the second pass of scripts/test.sh) every tenth course: memory errors show on
+// the same code paths, and sixty flights would take several minutes there.
+#ifdef __SANITIZE_ADDRESS__
+constexpr std::uint32_t kStep = 10;
+#else
+constexpr std::uint32_t kStep = 1;
+#endif
+constexpr std::uint32_t kCourses = 60;
+
+fs::path course_dir(std::uint32_t seed) {
+  return fs::temp_directory_path() / "slalom-stress-courses" / ("seed" + std::to_string(seed));
+}
+
+TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
+  std::vector<std::uint32_t> seeds;
+  for (std::uint32_t seed = 1; seed <= kCourses; seed += kStep) seeds.push_back(seed);
+  std::vector<slalom::scene::Course> courses;
+  for (const std::uint32_t seed : seeds) {
+    courses.push_back(slalom::test::StressCourseGenerator(seed).make());
+    const fs::path dir = course_dir(seed);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    slalom::scene::save_course(courses.back(), dir / "course.json");
+  }
+  // Two flights at a time: the machine's two cores.
+  std::vector<slalom::test::RunResult> runs(seeds.size());
+  std::atomic<std::size_t> next{0};
+  {
+    std::vector<std::jthread> workers;
+    for (int w = 0; w < 2; ++w)
+      workers.emplace_back([&] {
+        for (std::size_t i = next++; i < seeds.size(); i = next++) {
+          const fs::path dir = course_dir(seeds[i]);
+          runs[i] = slalom::test::run_command(std::string(SLALOM_CLI) + " plan " + (dir / "course.json").string() +
+                                              " --out " + (dir / "out").string());
+        }
+      });
+  }
+  std::size_t f16 = 0;
+  const std::set<std::string> approaches{"refined", "shot", "come_around", "route"};
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const auto& course = courses[i];
+    SCOPED_TRACE("stress seed " + std::to_string(seeds[i]) + " [" + course.aircraft.model + "]");
+    const fs::path out = course_dir(seeds[i]) / "out";
+    EXPECT_EQ(runs[i].exit_code, 0) << runs[i].output;
+    const auto limits = course.aircraft.model == "f16" ? slalom::test::FlightLimits::f16()
+                                                       : slalom::test::FlightLimits::of(course.aircraft);
+    f16 += course.aircraft.model == "f16" ? 1 : 0;
+    const auto check = slalom::test::check_flight(course, slalom::test::read_trajectory(out / "trajectory.csv"), limits);
+    EXPECT_EQ(check.gates_passed, course.gates.size());
+    for (const auto& v : check.violations) ADD_FAILURE() << v;
+    // report.json says how each gate was approached.
+    const auto report = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    ASSERT_EQ(report.at("passages").size(), report.at("gates_passed").get<std::size_t>());
+    for (const auto& p : report.at("passages")) EXPECT_TRUE(approaches.contains(p.at("approach").get<std::string>())) << p;
+  }
+  EXPECT_GE(f16, seeds.size() / 6);  // both models are flown
+}
+
+}  // namespace
