@@ -17,7 +17,11 @@ AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& 
   assert(settings.sample_step > 0 && settings.control_step > 0 && settings.check_every >= settings.control_step);
   const AircraftLimits limits = model.limits();
   AnalyticShot shot;
-  shot.path = dubins_airplane_path(pose_of(from), goal.pose, limits, VerticalProfile::match_pitch);
+  // A goal pitched beyond mu_max (a 20 degree gate for the F-16's 10) is aimed at the nearest pitch the
+  // aircraft can hold: the goal region may still take it.
+  Pose target = goal.pose;
+  target.pitch = std::clamp(target.pitch, -limits.max_climb, limits.max_climb);
+  shot.path = dubins_airplane_path(pose_of(from), target, limits, VerticalProfile::match_pitch);
   shot.flown.push_back(from);
   shot.points.push_back(from.position);
 

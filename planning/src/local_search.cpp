@@ -42,9 +42,13 @@ bool LocalProblem::primitive_free(const PrimitivePlacement& place, const MotionP
   return space_->segment_free(previous, place.point(m.end.position), settings_.margin);
 }
 
-bool LocalProblem::shot_due() const {
+bool LocalProblem::shot_due(const State& s) const {
   if (model_ == nullptr || settings_.shot_interval <= 0 || shot_) return false;
-  return expansions_++ % static_cast<std::uint64_t>(settings_.shot_interval) == 0;
+  if (expansions_++ % static_cast<std::uint64_t>(settings_.shot_interval) != 0) return false;
+  const double h = heuristic(s);
+  if (shots_tried_ > 0 && h >= settings_.shot_progress * last_shot_h_) return false;
+  last_shot_h_ = h;
+  return true;
 }
 
 const AnalyticShot* LocalProblem::try_shot(const AircraftState& from) const {

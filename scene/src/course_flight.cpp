@@ -85,7 +85,7 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
 
   planning::runtime::LatticeRoutePlanner global(course.world.min, course.world.max, model->limits(), options.global);
   global.set_cancel(options.cancel);
-  planning::runtime::LocalSearchPlanner local(table, *model);
+  planning::runtime::LocalSearchPlanner local(table, *model, options.local);
   planning::runtime::FlightRuntime runtime(*model, global, local, options.runtime);
   runtime.reset(runtime_problem(course, world));
   while (runtime.step() == planning::runtime::FlightStatus::running) {

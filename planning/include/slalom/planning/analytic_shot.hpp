@@ -51,8 +51,8 @@ struct AnalyticShot {
   double flown_length() const { return (end().time - flown.front().time) * end().speed; }  // metres
 };
 
-// Flies the Dubins-airplane path from `from` to `goal.pose` (its pitch matched where the climb limit
-// allows, VerticalProfile::match_pitch) with a clone of `model` following it; accepted at the first
+// Flies the Dubins-airplane path from `from` to `goal.pose` (its pitch, clamped to +-mu_max, matched
+// where the climb limit allows: VerticalProfile::match_pitch) with a clone of `model` following it; accepted at the first
 // control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`.
 // Deterministic: the same inputs give the same shot.
 AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& from, const LocalGoal& goal,

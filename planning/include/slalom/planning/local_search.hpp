@@ -28,8 +28,11 @@ struct LocalSearchSettings {
   double pitch_bin_deg = 5.0; // pitch bins over [-90, 90] degrees
   double margin = 0.0;        // m of clearance every primitive segment must keep from obstacles
   // Analytic expansion (analytic_shot.hpp): a shot to the goal pose from the root and from every
-  // `shot_interval`-th expanded node after it; 0: none. Needs the planner built with a model.
+  // `shot_interval`-th expanded node after it that is nearer the goal (h below shot_progress times the
+  // h of the last shot's start); 0: none. Needs the planner built with a model. A shot flies the model
+  // (the F-16's costs ~40 ms per 100 m), so shots from where one failed before are not repeated.
   int shot_interval = 10;
+  double shot_progress = 0.9;
 };
 
 // A node of the motion tree: the aircraft state at the end of the primitive (or of the analytic shot)
@@ -67,7 +70,7 @@ class LocalProblem {
 
   template <class Sink>
   void for_each_successor(const State& s, Sink&& sink) const {
-    if (shot_due()) {
+    if (shot_due(s)) {
       if (const AnalyticShot* shot = try_shot(s.aircraft)) sink(State{shot->end(), nullptr, shot}, shot->flown_length());
     }
     const PrimitivePlacement place(s.aircraft);
@@ -87,7 +90,7 @@ class LocalProblem {
   bool primitive_free(const PrimitivePlacement& place, const MotionPrimitive& m, const Eigen::Vector3d& from) const;
   // Counts the expansion; true when a shot is due at it (none once one was accepted: the search ends when
   // it expands that goal node, and a second shot would only cost time).
-  bool shot_due() const;
+  bool shot_due(const State& s) const;
   const AnalyticShot* try_shot(const AircraftState& from) const;
 
   const PrimitiveTable* table_;
@@ -102,6 +105,7 @@ class LocalProblem {
   // state points to it) are per-query bookkeeping of that const call.
   mutable std::uint64_t expansions_ = 0;
   mutable std::uint64_t shots_tried_ = 0;
+  mutable double last_shot_h_ = 0.0;
   mutable std::optional<AnalyticShot> shot_;
 };
 

@@ -6,6 +6,7 @@
 #include "slalom/planning/aircraft_limits.hpp"
 #include "slalom/planning/aircraft_model.hpp"
 #include "slalom/planning/global_planner.hpp"
+#include "slalom/planning/local_search.hpp"
 #include "slalom/planning/runtime/flight_runtime.hpp"
 
 #include <atomic>
@@ -21,6 +22,7 @@ namespace slalom::scene {
 // How `slalom plan`, `slalom export` and the GUI fly a course: planner settings on top of the course.
 struct FlightOptions {
   planning::GlobalPlannerSettings global;
+  planning::LocalSearchSettings local;  // the gate refinements' and detours' search (shots included)
   std::optional<std::string> aircraft_model;  // overrides the course's aircraft.model when set
   EnvironmentSettings environment;
   planning::runtime::RuntimeSettings runtime;
