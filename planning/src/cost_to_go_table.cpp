@@ -1,5 +1,6 @@
 #include "slalom/planning/cost_to_go_table.hpp"
 
+#include "slalom/planning/lattice_helix.hpp"
 #include "slalom/planning/lattice_successors.hpp"
 
 #include <algorithm>
@@ -42,6 +43,7 @@ CostToGoTable::CostToGoTable(int region, VerticalPolicy policy, const Eigen::Vec
   // A path that leaves the box of half-widths H and comes back into the region costs at least
   // min over axes of (2(H_a + 1) - r) S_a; grow H until every region cost is below that. The vertical
   // half-width keeps pace in metres: with thin layers (a shallow mu_max) a cube would be mostly height.
+  shell_reach_ = Eigen::Vector3i(radius_, radius_, radius_ + lattice_helix(policy, cell_size).max_layers());
   int h = 2 * radius_ + 2;
   const double layers_per_cell = cell_size.x() / cell_size.z();
   while (!compute({h, h, std::max(h, static_cast<int>(std::ceil(h * layers_per_cell)))})) h += radius_ + 2;
@@ -58,6 +60,7 @@ std::size_t CostToGoTable::entry(int slot, const Eigen::Vector3i& o, Direction26
 bool CostToGoTable::compute(const Eigen::Vector3i& half_width) {
   half_width_ = half_width;
   const SuccessorTable successors(policy_);
+  const LatticeHelix helix = lattice_helix(policy_, cell_size_);
   std::array<bool, Direction26::kCount> arrivable{};
   for (const Direction26 p : Direction26::all())
     for (const Direction26 d : successors.of(p)) arrivable[static_cast<std::size_t>(d.index())] = true;
@@ -130,6 +133,26 @@ bool CostToGoTable::compute(const Eigen::Vector3i& half_width) {
             worst = std::max(worst, e.cost);
           }
         }
+        if (helix.enabled()) {
+          const Direction26 parent = Direction26::from_index(dir);
+          for (const int sign : {1, -1}) {
+            if (!helix_allowed(parent, sign, policy_)) continue;
+            for (int n = helix.min_layers; n <= helix.max_layers(); ++n) {
+              const Eigen::Vector3i next = o + Eigen::Vector3i(0, 0, sign * n);
+              if (!inside(next)) {
+                touched_boundary = true;
+                break;
+              }
+              const double c = e.cost + helix.length(n);
+              const auto s = static_cast<std::uint32_t>(cell_of(next) * Direction26::kCount +
+                                                        helix_arrival(parent, sign).index());
+              if (c < dist[s]) {
+                dist[s] = c;
+                push(c, s);
+              }
+            }
+          }
+        }
         if ((o.cwiseAbs().array() == half_width.array()).any()) {  // on the box's face: some moves would leave it
           touched_boundary = true;
           for (const Direction26 d : successors.of(Direction26::from_index(dir))) {
@@ -180,6 +203,30 @@ bool CostToGoTable::compute(const Eigen::Vector3i& half_width) {
           if (from < kInf) leave.push_back({o, from});
           if (to < kInf) enter.push_back({o, to});
         }
+    // A helix jumps over the shell: a path may leave the region by a helix from any cell a inside it (to
+    // a + n layers), or enter the goal's region by one (to a cell a' inside it from n layers away). Those
+    // are shell crossings too, at the helix's cost (the enter entries' offsets are goal - s').
+    if (helix.enabled()) {
+      for (int z = -radius_; z <= radius_; ++z)
+        for (int y = -radius_; y <= radius_; ++y)
+          for (int x = -radius_; x <= radius_; ++x) {
+            const Eigen::Vector3i o(x, y, z);
+            for (const int sign : {1, -1})
+              for (int n = helix.min_layers; n <= helix.max_layers(); ++n) {
+                const Eigen::Vector3i jump(0, 0, sign * n);
+                if (in_region(o + jump)) continue;
+                double from = kInf, to = kInf;
+                for (const Direction26 d : Direction26::all()) {
+                  if (helix_allowed(d, sign, policy_))
+                    from = std::min(from, costs_[entry(static_cast<int>(slot), o, d)] + helix.length(n));
+                  // Arriving at a' (goal - a' = o) by a helix climbing `sign`, whose arrival is (., ., sign).
+                  if (!d.is_vertical() && d.dz() == sign) to = std::min(to, cost(d, o, kFirstOctant[slot]) + helix.length(n));
+                }
+                if (from < kInf) leave.push_back({o + jump, from});
+                if (to < kInf) enter.push_back({o + jump, to});
+              }
+          }
+    }
     std::sort(leave.begin(), leave.end(), by_cost);
     std::sort(enter.begin(), enter.end(), by_cost);
   }
@@ -202,7 +249,7 @@ double CostToGoTable::paper_estimate(Direction26 parent, const Eigen::Vector3i& 
 double CostToGoTable::shell_bound(const std::vector<ShellCell>& shell, const Eigen::Vector3i& o) const {
   // L(o - s) >= |o - s| >= the distance from o to the region box, for every shell cell s: once the cost
   // at s alone reaches best minus that, no later (costlier) shell cell can do better.
-  const double to_box = metres(o - o.cwiseMax(-radius_).cwiseMin(radius_));
+  const double to_box = metres(o - o.cwiseMax(-shell_reach_).cwiseMin(shell_reach_));
   double best = kInf;
   for (const ShellCell& s : shell) {
     if (s.cost + to_box >= best) break;

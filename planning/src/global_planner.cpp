@@ -1,5 +1,7 @@
 #include "slalom/planning/global_planner.hpp"
 
+#include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -74,7 +76,8 @@ GlobalPlanContext::GlobalPlanContext(const GlobalPlanRequest& request, std::shar
   occupancy_ = std::make_unique<LatticeOccupancy>(geometry, *request.space, request.settings.clearance_margin);
   successors_ = std::make_unique<SuccessorTable>(request.settings.policy);
   heuristic_ = std::make_unique<GlobalHeuristic>(request.settings.heuristic, cell_size, std::move(table));
-  problem_ = std::make_unique<GlobalProblem>(*occupancy_, *successors_, *heuristic_, global_query(request, geometry));
+  problem_ = std::make_unique<GlobalProblem>(*occupancy_, *successors_, *heuristic_, global_query(request, geometry),
+                                           request.settings.helix_moves);
 }
 
 GlobalPlanResult global_plan_result(const GlobalSearch& search, const GlobalProblem& problem) {
@@ -82,16 +85,35 @@ GlobalPlanResult global_plan_result(const GlobalSearch& search, const GlobalProb
   r.status = search.status();
   r.stats = search.stats();
   r.geometry = problem.geometry();
+  r.gate_count = problem.gate_count();
   if (search.nodes().empty()) return r;  // invalid start
+  for (const auto& n : search.nodes()) r.gates_reached = std::max<std::size_t>(r.gates_reached, n.state.next_gate);
   const std::vector<GlobalState> states = search.path_states();
+  const LatticeHelix& helix = problem.helix();
+  std::size_t previous_waypoint = 0;  // of states[k - 1]
   for (std::size_t k = 0; k < states.size(); ++k) {
     r.path.push_back(states[k].node());
-    r.waypoints.push_back(r.geometry.centre(states[k].cell()));
-    if (k > 0) {
+    if (k > 0 && helix.enabled() && states[k].i == states[k - 1].i && states[k].j == states[k - 1].j) {
+      // Only the helix keeps the column (no vertical moves under the policies that have one).
+      const int sign = states[k].k > states[k - 1].k ? 1 : -1;
+      const int layers = std::abs(int{states[k].k} - int{states[k - 1].k});
+      const Direction26 parent = states[k - 1].dir();
+      const auto side = problem.occupancy().helix_side(states[k - 1].cell(), parent, sign, layers, helix);
+      assert(side);
+      const auto turn = helix_points(helix, layers, r.geometry.centre(states[k - 1].cell()), parent, sign, *side,
+                                     r.geometry.cell_size.z());
+      r.waypoints.insert(r.waypoints.end(), turn.begin(), turn.end() - 1);
+      r.cost += helix.length(layers);
+      ++r.helices;
+    } else if (k > 0) {
       r.cost += r.geometry.move_length(states[k].dir());
-      if (r.status == SearchStatus::found && states[k].next_gate > states[k - 1].next_gate)
-        r.gate_path_index.push_back(k - 1);
     }
+    r.waypoints.push_back(r.geometry.centre(states[k].cell()));
+    if (k > 0 && r.status == SearchStatus::found && states[k].next_gate > states[k - 1].next_gate) {
+      r.gate_path_index.push_back(k - 1);
+      r.gate_waypoint_index.push_back(previous_waypoint);
+    }
+    previous_waypoint = r.waypoints.size() - 1;
   }
   return r;
 }
@@ -100,9 +122,8 @@ std::string global_path_csv(const GlobalPlanResult& result) {
   std::ostringstream out;
   out.precision(10);
   out << "i,j,k,dir,x,y,z\n";
-  for (std::size_t n = 0; n < result.path.size(); ++n) {
-    const LatticeNode& node = result.path[n];
-    const Eigen::Vector3d& p = result.waypoints[n];
+  for (const LatticeNode& node : result.path) {
+    const Eigen::Vector3d p = result.geometry.centre(node.cell);
     out << node.cell.x() << ',' << node.cell.y() << ',' << node.cell.z() << ',' << node.direction.index() << ','
         << p.x() << ',' << p.y() << ',' << p.z() << '\n';
   }
@@ -119,17 +140,76 @@ std::shared_ptr<const CostToGoTable> GlobalPlanner::table_for(const GlobalPlanRe
   return table_;
 }
 
+namespace {
+
+// One leg's result appended to the course's: its first node is the previous leg's last (the exit of the
+// gate before), so it is not repeated.
+void append_leg(GlobalPlanResult& course, const GlobalPlanResult& leg, std::size_t gates_before) {
+  const std::size_t skip = course.path.empty() ? 0 : 1;
+  const std::size_t path_offset = course.path.size() - skip;
+  const std::size_t waypoint_offset = course.waypoints.size() - skip;
+  course.path.insert(course.path.end(), leg.path.begin() + static_cast<std::ptrdiff_t>(std::min(skip, leg.path.size())),
+                     leg.path.end());
+  course.waypoints.insert(course.waypoints.end(),
+                          leg.waypoints.begin() + static_cast<std::ptrdiff_t>(std::min(skip, leg.waypoints.size())),
+                          leg.waypoints.end());
+  for (const std::size_t i : leg.gate_path_index) course.gate_path_index.push_back(path_offset + i);
+  for (const std::size_t i : leg.gate_waypoint_index) course.gate_waypoint_index.push_back(waypoint_offset + i);
+  course.cost += leg.cost;
+  course.helices += leg.helices;
+  course.gates_reached = gates_before + leg.gates_reached;
+  course.stats.expanded += leg.stats.expanded;
+  course.stats.revisited += leg.stats.revisited;
+  course.stats.generated += leg.stats.generated;
+  course.stats.reopened += leg.stats.reopened;
+}
+
+}  // namespace
+
 GlobalPlanResult GlobalPlanner::plan(const GlobalPlanRequest& request, const StopCondition& stop, SearchTrace* trace) {
   auto table = table_for(request);
   const auto t0 = std::chrono::steady_clock::now();
-  const GlobalPlanContext context(request, std::move(table));
-  search_.set_trace(trace);
-  search_.reset(context.problem());
-  search_.run(stop);
-  GlobalPlanResult r = global_plan_result(search_, context.problem());
-  if (search_.status() == SearchStatus::running) r.status = SearchStatus::stopped;
+  const GlobalPlanContext context(request, table);
+  const GlobalProblem& course = context.problem();
+  GlobalPlanResult r;
+  if (trace != nullptr || course.gate_count() < 2 || !course.gates_passable() || !course.start_valid()) {
+    // One search over the whole course: what a recorded trace shows (the debugger steps the same).
+    search_.set_trace(trace);
+    search_.reset(course);
+    search_.run(stop);
+    r = global_plan_result(search_, course);
+    if (search_.status() == SearchStatus::running) r.status = SearchStatus::stopped;
+    search_.set_trace(nullptr);
+  } else {
+    // Leg by leg. Every course path passes each gate's node and leaves it by the same move, so the best
+    // course path is the best legs joined, and a leg's search is not slowed by the others: in one search
+    // the slack of every later leg's estimate lets every earlier leg's near-optimal states in (issue 12's
+    // F-16 course: 487 k expansions in one search, a few thousand leg by leg).
+    const GlobalHeuristic heuristic(request.settings.heuristic, context.geometry().cell_size, table);
+    const GlobalQuery& q = course.query();
+    r.geometry = context.geometry();
+    r.gate_count = course.gate_count();
+    r.status = SearchStatus::found;
+    LatticeNode from = q.start;
+    for (std::size_t k = 0; k < q.gates.size(); ++k) {
+      const GlobalProblem leg(course.occupancy(), course.successors(), heuristic, GlobalQuery{from, {q.gates[k]}},
+                              request.settings.helix_moves);
+      StopCondition budget = stop;
+      budget.max_expansions = stop.max_expansions - std::min(stop.max_expansions, r.stats.expanded);
+      search_.reset(leg);
+      search_.run(budget);
+      GlobalPlanResult part = global_plan_result(search_, leg);
+      if (search_.status() == SearchStatus::running) part.status = SearchStatus::stopped;
+      append_leg(r, part, k);
+      if (part.status != SearchStatus::found) {
+        r.status = part.status;
+        break;
+      }
+      const Direction26 d = q.gates[k].direction;
+      from = {q.gates[k].cell + d.offset(), d};
+    }
+  }
   r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  search_.set_trace(nullptr);
   return r;
 }
 

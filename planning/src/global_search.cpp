@@ -9,6 +9,10 @@ namespace {
 // Dense node index above this many keys would cost more memory (8 bytes a key) than it saves time.
 constexpr std::uint64_t kDenseKeyBudget = std::uint64_t{40} << 20;
 
+// Under the per-leg heuristic, a leg that crosses more cells than this (the larger horizontal offset from
+// the leg's start to its gate) gets the obstacle-aware estimate. Measured: docs/benchmarks.md, Global.
+constexpr int kLongLegCells = 32;
+
 GlobalState state_of(const LatticeNode& n, std::uint16_t next_gate) {
   GlobalState s;
   s.i = static_cast<std::uint16_t>(n.cell.x());
@@ -22,22 +26,29 @@ GlobalState state_of(const LatticeNode& n, std::uint16_t next_gate) {
 }  // namespace
 
 GlobalProblem::GlobalProblem(const LatticeOccupancy& occupancy, const SuccessorTable& successors,
-                             const GlobalHeuristic& heuristic, GlobalQuery query)
+                             const GlobalHeuristic& heuristic, GlobalQuery query, bool helix_moves)
     : occupancy_(&occupancy), successors_(&successors), heuristic_(&heuristic), query_(std::move(query)) {
   const LatticeGeometry& g = occupancy.geometry();
   assert(g.contains(query_.start.cell) && (g.counts.array() <= 0xffff).all());
-  for (const Direction26 d : Direction26::all()) move_length_[static_cast<std::size_t>(d.index())] = g.move_length(d);
+  for (const Direction26 d : Direction26::all())
+    move_length_[static_cast<std::size_t>(d.index())] = on_cost_grid(g.move_length(d));
   start_ = state_of(query_.start, 0);
+  if (helix_moves) helix_ = lattice_helix(successors.policy(), g.cell_size);
+  helix_layer_cost_ = on_cost_grid(helix_.layer_length);
+  helix_cells_per_layer_ = successors.policy() == VerticalPolicy::alternating ? 2 : 1;
 
   const std::size_t n = query_.gates.size();
-  if (heuristic.kind() == GlobalHeuristicKind::obstacle_aware) {
+  legs_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const LatticeNode& gate = query_.gates[k];
+    const Eigen::Vector3i from = k == 0 ? query_.start.cell : query_.gates[k - 1].cell;
+    GlobalHeuristicKind kind = heuristic.kind();
+    if (kind == GlobalHeuristicKind::per_leg)
+      kind = (gate.cell - from).head<2>().cwiseAbs().maxCoeff() > kLongLegCells ? GlobalHeuristicKind::obstacle_aware
+                                                                              : GlobalHeuristicKind::precomputed_admissible;
+    legs_[k].kind = kind;
     // Each gate's queries come from the leg before it: focus its search on that leg's start.
-    cell_costs_.reserve(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const LatticeNode& gate = query_.gates[k];
-      const Eigen::Vector3i from = k == 0 ? query_.start.cell : query_.gates[k - 1].cell;
-      cell_costs_.emplace_back(occupancy, gate.cell, from);
-    }
+    if (kind == GlobalHeuristicKind::obstacle_aware) legs_[k].cells = std::make_unique<CellCostToGo>(occupancy, gate.cell, from);
   }
   tail_.assign(n, 0.0);
   for (std::size_t k = n; k-- > 0;) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 namespace slalom::planning {
 
@@ -64,6 +66,44 @@ bool LatticeOccupancy::settle(const Eigen::Vector3i& cell, Direction26 d) const 
   store(cell, d, free);
   store(next, d.opposite(), free);  // the same segment
   return free;
+}
+
+std::optional<HelixSide> LatticeOccupancy::helix_side(const Eigen::Vector3i& cell, Direction26 parent, int sign,
+                                                     int layers, const LatticeHelix& helix) const {
+  assert(helix.enabled() && !parent.is_vertical() && geometry_.contains(cell + Eigen::Vector3i(0, 0, sign * layers)));
+  const std::uint64_t key =
+      ((std::uint64_t{geometry_.index(cell)} * 9 + static_cast<std::uint64_t>((parent.dx() + 1) * 3 + parent.dy() + 1)) * 2 +
+       (sign > 0 ? 1 : 0)) * 64 + static_cast<std::uint64_t>(layers);
+  if (const auto it = helices_.find(key); it != helices_.end()) {
+    if (it->second == 0) return std::nullopt;
+    return it->second == 1 ? HelixSide::left : HelixSide::right;
+  }
+  const Eigen::Vector3d start = geometry_.centre(cell);
+  const double climb = sign * layers * geometry_.cell_size.z();
+  const double radius = helix.radius(layers);
+  const double chord_error = radius * (1.0 - std::cos(std::numbers::pi / kHelixSegments));
+  const auto free_side = [&](HelixSide side) {
+    const std::vector<Eigen::Vector3d> points =
+        helix_points(helix, layers, start, parent, sign, side, geometry_.cell_size.z());
+    // Every point of the helix and of the column is within hypot(R, climb / 2) of the axis's midpoint.
+    const Eigen::Vector3d axis_mid = (points[points.size() / 2 - 1] + start) / 2.0 + Eigen::Vector3d(0, 0, climb / 4.0);
+    const double reach = std::hypot(radius, climb / 2.0) + margin_ + chord_error + 0.01;
+    if (space_->clearance(axis_mid, reach + 1.0) > reach) return true;
+    segment_queries_ += points.size() + 1;
+    if (!space_->segment_free(start, points.back(), margin_)) return false;
+    Eigen::Vector3d from = start;
+    for (const Eigen::Vector3d& p : points) {
+      if (!space_->segment_free(from, p, margin_ + chord_error)) return false;
+      from = p;
+    }
+    return true;
+  };
+  std::uint8_t found = 0;
+  if (free_side(HelixSide::left)) found = 1;
+  else if (free_side(HelixSide::right)) found = 2;
+  helices_.emplace(key, found);
+  if (found == 0) return std::nullopt;
+  return found == 1 ? HelixSide::left : HelixSide::right;
 }
 
 }  // namespace slalom::planning

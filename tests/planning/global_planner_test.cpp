@@ -1,5 +1,7 @@
 #include "slalom/planning/global_planner.hpp"
 
+#include "slalom/planning/lattice_helix.hpp"
+
 #include "global_test_world.hpp"
 
 #include <gtest/gtest.h>
@@ -32,7 +34,10 @@ TEST(GlobalPlanner, PlansThroughEveryGateInOrder) {
   const GlobalPlanResult r = planner.plan(c.request);
   ASSERT_EQ(r.status, SearchStatus::found);
   ASSERT_EQ(r.gate_path_index.size(), 3u);
-  ASSERT_EQ(r.waypoints.size(), r.path.size());
+  ASSERT_EQ(r.waypoints.size(), r.path.size());  // no steep leg: no helix
+  EXPECT_EQ(r.helices, 0u);
+  EXPECT_EQ(r.gate_waypoint_index, r.gate_path_index);
+  EXPECT_EQ(r.gates_reached, 3u);
   const SuccessorTable successors(VerticalPolicy::successive);
   for (std::size_t k = 1; k < r.path.size(); ++k) {
     const auto legal = successors.of(r.path[k - 1].direction);
@@ -65,13 +70,14 @@ TEST(GlobalPlanner, EveryPolicyAndHeuristicFindsTheCourse) {
   double optimum = 0.0;
   for (const VerticalPolicy policy : {VerticalPolicy::successive, VerticalPolicy::alternating, VerticalPolicy::looping})
     for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::euclidean, GlobalHeuristicKind::precomputed_admissible,
-                                           GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::precomputed}) {
+                                           GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::per_leg,
+                                           GlobalHeuristicKind::precomputed}) {
       c.request.settings.policy = policy;
       c.request.settings.heuristic = kind;
       const GlobalPlanResult r = planner.plan(c.request);
       ASSERT_EQ(r.status, SearchStatus::found) << to_string(policy) << " " << to_string(kind);
       if (kind == GlobalHeuristicKind::euclidean) optimum = r.cost;
-      if (kind == GlobalHeuristicKind::precomputed_admissible || kind == GlobalHeuristicKind::obstacle_aware) {
+      if (kind != GlobalHeuristicKind::precomputed) {
         EXPECT_NEAR(r.cost, optimum, 1e-6);
       } else {
         EXPECT_GE(r.cost, optimum - 1e-6);
@@ -141,10 +147,67 @@ TEST(GlobalPlanner, RejectsBadRequestsNamingTheField) {
   EXPECT_NE(message(r).find("settings.clearance_margin"), std::string::npos);
 }
 
+// Issue 12's F-16 leg: 146 m of climb over 295 m (26 degrees) with a 10-degree climb limit (2.2 m
+// layers) spirals up. The plain lattice drowns in the plateau of equally long loops (millions of
+// expansions: benchmarks.md); with the helix the climb bound is exact on "climb straight + helices".
+TEST(GlobalPlanner, SpiralsUpALegSteeperThanTheClimbLimit) {
+  BoxWorld world{{0, 0, 0}, {650, 650, 300}};
+  GlobalPlanRequest request;
+  request.world_min = {0, 0, 0};
+  request.world_max = {650, 650, 300};
+  request.limits = {.speed = 2, .min_turn_radius = 19.0, .min_vertical_turn_radius = 21.3,
+                    .max_climb = 10.0 * std::numbers::pi / 180};
+  request.start = {{60, 300, 60}, 0.0, 0.0};
+  request.gates = {{{260, 300, 60}, {1, 0, 0}}, {{555, 300, 206}, {1, 0, 0}}};
+  request.space = &world;
+  for (const GlobalHeuristicKind kind :
+       {GlobalHeuristicKind::precomputed, GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::per_leg}) {
+    request.settings.heuristic = kind;
+    GlobalPlanner planner;
+    const GlobalPlanResult r = planner.plan(request, StopCondition::after_expansions(2'000'000));
+    ASSERT_EQ(r.status, SearchStatus::found) << to_string(kind) << ": " << r.stats.expanded << " expanded";
+    EXPECT_LT(r.stats.expanded, 20'000u) << to_string(kind);  // the plain lattice: > 2 M (benchmarks.md)
+    EXPECT_GE(r.helices, 3u);  // 66 layers, 22 cells across: at least 44 layers by helices of 10-19
+    ASSERT_EQ(r.gate_waypoint_index.size(), 2u);
+    EXPECT_LT((r.waypoints[r.gate_waypoint_index[1]] - r.geometry.centre(r.geometry.cell_containing(request.gates[1].position))).norm(), 1e-9);
+    // Flyable: no segment steeper than mu_max (a helix chord is shorter than its arc by sin(x)/x, x =
+    // pi / 24: 0.3 % steeper), nothing outside the world or too near its walls.
+    const LatticeHelix helix = lattice_helix(VerticalPolicy::successive, r.geometry.cell_size);
+    const double x = std::numbers::pi / kHelixSegments;
+    const double chord_climb = std::atan(std::tan(request.limits.max_climb) * x / std::sin(x));
+    double length = 0;
+    for (std::size_t k = 1; k < r.waypoints.size(); ++k) {
+      const Eigen::Vector3d d = r.waypoints[k] - r.waypoints[k - 1];
+      EXPECT_LE(std::atan2(std::abs(d.z()), d.head<2>().norm()), chord_climb + 1e-9) << k;
+      EXPECT_TRUE(world.sampled_segment_free(r.waypoints[k - 1], r.waypoints[k], 1.0)) << k;
+      length += d.norm();
+    }
+    // The polyline is the path's cost less the helices' chord shortfall.
+    EXPECT_LE(length, r.cost + 1e-6);
+    EXPECT_GT(length, r.cost - 0.01 * r.helices * helix.length(helix.max_layers()));
+  }
+}
+
+// A failed or stopped search says how far it got: the expansions it spent and the leg it was on.
+TEST(GlobalPlanner, AFailedSearchReportsItsExpansionsAndLeg) {
+  Course c;
+  GlobalPlanner planner;
+  const GlobalPlanResult full = planner.plan(c.request);
+  ASSERT_EQ(full.status, SearchStatus::found);
+  // One expansion short: stopped on the last leg, G2 -> G3, having spent all but one.
+  const GlobalPlanResult stopped = planner.plan(c.request, StopCondition::after_expansions(full.stats.expanded - 1));
+  EXPECT_EQ(stopped.status, SearchStatus::stopped);
+  EXPECT_EQ(stopped.stats.expanded, full.stats.expanded - 1);
+  EXPECT_EQ(stopped.gates_reached, 2u);
+  EXPECT_TRUE(stopped.gate_path_index.empty());
+  EXPECT_EQ(planner.plan(c.request, StopCondition::after_expansions(1)).gates_reached, 0u);
+}
+
 TEST(GlobalPlanner, SteppableThroughAContext) {
   Course c;
   GlobalPlanner planner;
-  const GlobalPlanResult direct = planner.plan(c.request);
+  SearchTrace direct_trace;  // with a trace, plan() runs the one search the debugger steps
+  const GlobalPlanResult direct = planner.plan(c.request, StopCondition::never(), &direct_trace);
   const GlobalPlanContext context(c.request, planner.table_for(c.request));
   SearchTrace trace;
   GlobalSearch search;
@@ -157,6 +220,18 @@ TEST(GlobalPlanner, SteppableThroughAContext) {
   EXPECT_EQ(stepped.stats, direct.stats);
   EXPECT_EQ(stepped.path, direct.path);
   EXPECT_EQ(trace.back().kind, SearchEventKind::path);
+  EXPECT_EQ(trace.size(), direct_trace.size());
+  // Leg by leg (no trace) the same optimum, joined at the gates.
+  c.request.settings.heuristic = GlobalHeuristicKind::precomputed_admissible;
+  const GlobalPlanResult one = planner.plan(c.request, StopCondition::never(), &direct_trace);
+  const GlobalPlanResult legs = planner.plan(c.request);
+  ASSERT_EQ(legs.status, SearchStatus::found);
+  EXPECT_NEAR(legs.cost, one.cost, 1e-6);
+  EXPECT_EQ(legs.gate_path_index.size(), 3u);
+  for (std::size_t g = 0; g < 3; ++g)
+    EXPECT_EQ(legs.path[legs.gate_path_index[g]], context.problem().query().gates[g]);
+  for (std::size_t k = 1; k < legs.path.size(); ++k)
+    EXPECT_EQ(legs.path[k].cell, legs.path[k - 1].cell + legs.path[k].direction.offset());
 }
 
 }  // namespace

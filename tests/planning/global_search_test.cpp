@@ -1,5 +1,7 @@
 #include "slalom/planning/global_search.hpp"
 
+#include "slalom/planning/lattice_helix.hpp"
+
 #include "global_test_world.hpp"
 
 #include <gtest/gtest.h>
@@ -61,10 +63,32 @@ Scenario random_scenario(std::mt19937& rng, VerticalPolicy policy, const Aircraf
   return s;
 }
 
+// The helix of docs/global-planner.md checked independently of LatticeOccupancy: either side's chords
+// sampled every centimetre, swept by the margin plus the chord's deviation, and the column between.
+bool helix_free_sampled(const Scenario& s, const Eigen::Vector3i& cell, Direction26 parent, int sign, int layers) {
+  const LatticeHelix helix = lattice_helix(s.policy, s.geometry.cell_size);
+  const Eigen::Vector3d start = s.geometry.centre(cell);
+  const double chord_error = helix.radius(layers) * (1 - std::cos(std::numbers::pi / kHelixSegments));
+  if (!s.world->sampled_segment_free(start, start + Eigen::Vector3d(0, 0, sign * layers * s.geometry.cell_size.z()), kMargin))
+    return false;
+  for (const HelixSide side : {HelixSide::left, HelixSide::right}) {
+    Eigen::Vector3d from = start;
+    bool free = true;
+    for (const Eigen::Vector3d& p : helix_points(helix, layers, start, parent, sign, side, s.geometry.cell_size.z())) {
+      free = free && s.world->sampled_segment_free(from, p, kMargin + chord_error);
+      from = p;
+    }
+    if (free) return true;
+  }
+  return false;
+}
+
 // Plain Dijkstra over (cell, direction, next gate), written from the spec: moves from
 // lattice_successors(), the gate index advancing on the move that leaves a gate's cell along its
-// direction after arriving with it.
-double dijkstra_cost(const Scenario& s) {
+// direction after arriving with it; with `helix`, also the helix moves where the spec offers them
+// (towards the next gate's layer, of min_layers up to the layers left over by the straight climb).
+double dijkstra_cost(const Scenario& s, bool helix = true) {
+  const LatticeHelix turn = lattice_helix(s.policy, s.geometry.cell_size);
   const std::size_t cells = s.geometry.cell_count(), gates = s.query.gates.size();
   const auto index = [&](const Eigen::Vector3i& c, Direction26 d, std::size_t g) {
     return (g * cells + s.geometry.index(c)) * 26 + static_cast<std::size_t>(d.index());
@@ -95,8 +119,29 @@ double dijkstra_cost(const Scenario& s) {
         q.push({nd, n});
       }
     }
+    const Eigen::Vector3i to_gate = s.query.gates[g].cell - cell;
+    const int per_layer = s.policy == VerticalPolicy::alternating ? 2 : 1;
+    const int arrival_climbs = s.query.gates[g].direction.dz() * to_gate.z() > 0 ? 1 : 0;
+    const int moves = std::max(std::abs(to_gate.x()), std::abs(to_gate.y())) - 1 + arrival_climbs;
+    const int spare = std::abs(to_gate.z()) - std::max(moves, 0) / per_layer;
+    if (!helix || !turn.enabled() || to_gate.z() == 0) continue;
+    const int sign = to_gate.z() > 0 ? 1 : -1;
+    if (!helix_allowed(dir, sign, s.policy)) continue;
+    for (int layers = turn.min_layers; layers <= std::min(spare, turn.max_layers()); ++layers) {
+      const Eigen::Vector3i end = cell + Eigen::Vector3i(0, 0, sign * layers);
+      if (!s.geometry.contains(end) || !helix_free_sampled(s, cell, dir, sign, layers)) continue;
+      const std::size_t n = index(end, helix_arrival(dir, sign), g);
+      if (d + turn.length(layers) < dist[n]) {
+        dist[n] = d + turn.length(layers);
+        q.push({dist[n], n});
+      }
+    }
   }
   return kInf;
+}
+
+bool is_helix_step(const LatticeNode& a, const LatticeNode& b) {
+  return a.cell.x() == b.cell.x() && a.cell.y() == b.cell.y() && !b.direction.is_vertical();
 }
 
 // Every move a legal successor of the last, collision-free by an independent check, gates in order.
@@ -106,6 +151,19 @@ void expect_valid_path(const Scenario& s, const std::vector<GlobalState>& path) 
   std::size_t next_gate = 0;
   for (std::size_t k = 1; k < path.size(); ++k) {
     const LatticeNode a = path[k - 1].node(), b = path[k].node();
+    if (is_helix_step(a, b)) {
+      const LatticeHelix helix = lattice_helix(s.policy, s.geometry.cell_size);
+      const int sign = b.cell.z() > a.cell.z() ? 1 : -1;
+      const int layers = std::abs(b.cell.z() - a.cell.z());
+      ASSERT_TRUE(helix.enabled());
+      ASSERT_GE(layers, helix.min_layers);
+      ASSERT_LE(layers, helix.max_layers());
+      ASSERT_TRUE(helix_allowed(a.direction, sign, s.policy));
+      ASSERT_EQ(b.direction, helix_arrival(a.direction, sign));
+      ASSERT_TRUE(helix_free_sampled(s, a.cell, a.direction, sign, layers));
+      ASSERT_EQ(path[k].next_gate, next_gate);
+      continue;
+    }
     const auto legal = lattice_successors(a.direction, s.policy);
     ASSERT_NE(std::find(legal.begin(), legal.end(), b.direction), legal.end());
     ASSERT_EQ(b.cell, a.cell + b.direction.offset());
@@ -119,12 +177,16 @@ void expect_valid_path(const Scenario& s, const std::vector<GlobalState>& path) 
 
 double path_cost(const Scenario& s, const std::vector<GlobalState>& path) {
   double c = 0;
-  for (std::size_t k = 1; k < path.size(); ++k) c += s.geometry.move_length(path[k].dir());
+  const LatticeHelix helix = lattice_helix(s.policy, s.geometry.cell_size);
+  for (std::size_t k = 1; k < path.size(); ++k)
+    c += is_helix_step(path[k - 1].node(), path[k].node()) ? helix.length(std::abs(path[k].k - path[k - 1].k))
+                                                            : s.geometry.move_length(path[k].dir());
   return c;
 }
 
 struct RandomWorldTotals {
   int found = 0, unreachable = 0, runs = 0;
+  int helix_cheaper = 0;  // worlds where the helix beat the plain lattice's optimum
   std::uint64_t expanded_euclid = 0, expanded_table = 0, expanded_obstacle = 0;
 };
 
@@ -141,12 +203,16 @@ RandomWorldTotals match_dijkstra_on_random_worlds(std::uint32_t seed, const Airc
     const GlobalHeuristic admissible(GlobalHeuristicKind::precomputed_admissible, cell, table);
     const GlobalHeuristic paper(GlobalHeuristicKind::precomputed, cell, table);
     const GlobalHeuristic obstacle(GlobalHeuristicKind::obstacle_aware, cell, table);
+    const GlobalHeuristic per_leg(GlobalHeuristicKind::per_leg, cell, table);
     const int worlds = policy == VerticalPolicy::successive ? 2 * worlds_per_policy : worlds_per_policy;
     for (int w = 0; w < worlds; ++w) {
       const Scenario s = random_scenario(rng, policy, limits, layers);
       const double truth = dijkstra_cost(s);
+      const double plain = dijkstra_cost(s, false);
+      EXPECT_LE(truth, plain + 1e-6);  // the helix only adds moves: never worse than the plain lattice
+      if (truth < plain - 1e-6) ++t.helix_cheaper;
       ++t.runs;
-      for (const GlobalHeuristic* h : {&euclid, &admissible, &paper, &obstacle}) {
+      for (const GlobalHeuristic* h : {&euclid, &admissible, &paper, &obstacle, &per_leg}) {
         const GlobalProblem problem(*s.occupancy, *s.successors, *h, s.query);
         GlobalSearch search;
         search.reset(problem);
@@ -193,6 +259,7 @@ TEST(GlobalSearch, AStarMatchesDijkstraWithAShallowClimbLimit) {
   EXPECT_GE(t.runs, 80);
   EXPECT_GT(t.found, 40);
   EXPECT_LT(t.expanded_table, t.expanded_euclid);
+  EXPECT_GT(t.helix_cheaper, 0) << "no world used the helix: the test would not see it";
 }
 
 // Outside the region a steep leg costs at least one diagonal climb per layer, far more than the table's
@@ -204,7 +271,8 @@ TEST(GlobalHeuristic, SteepLegsAreRaisedToTheClimbBoundOutsideTheRegionOnly) {
   const auto table = std::make_shared<const CostToGoTable>(5, VerticalPolicy::successive, cell);
   const Direction26 east(1, 0, 0);
   const Eigen::Vector3i steep(3, 0, 20);
-  const double climb = 20 * std::hypot(cell.x(), cell.z());
+  // 20 climbing moves and the level arrival, on the cost grid.
+  const double climb = 20 * on_cost_grid(std::hypot(cell.x(), cell.z())) + on_cost_grid(cell.x());
   for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::precomputed, GlobalHeuristicKind::precomputed_admissible,
                                          GlobalHeuristicKind::obstacle_aware}) {
     const GlobalHeuristic h(kind, cell, table);
@@ -293,10 +361,14 @@ TEST(GlobalSearch, GoldenExpansionCounts) {
     GlobalHeuristicKind kind;
     std::uint64_t expanded, revisited, generated;
   };
-  for (const Golden& golden : {Golden{GlobalHeuristicKind::euclidean, 115776, 0, 132088},
-                               Golden{GlobalHeuristicKind::precomputed, 19111, 43, 33825},
-                               Golden{GlobalHeuristicKind::precomputed_admissible, 25066, 0, 43486},
-                               Golden{GlobalHeuristicKind::obstacle_aware, 11174, 0, 22202}}) {
+  // Re-pinned when move costs went onto the 2^-32 m grid (lattice_geometry.hpp: on_cost_grid), which
+  // reorders some exact ties: +4 / +2 expansions, revisited 43 -> 69 for the paper's rule.
+  for (const Golden& golden : {Golden{GlobalHeuristicKind::euclidean, 115780, 0, 132101},
+                               Golden{GlobalHeuristicKind::precomputed, 19113, 69, 33675},
+                               Golden{GlobalHeuristicKind::precomputed_admissible, 25066, 0, 43483},
+                               Golden{GlobalHeuristicKind::obstacle_aware, 11174, 0, 22199},
+                               // No leg here crosses more than 32 cells: precomputed-admissible throughout.
+                               Golden{GlobalHeuristicKind::per_leg, 25066, 0, 43483}}) {
     const GlobalHeuristic h(golden.kind, c.cell, table);
     const GlobalProblem problem(c.occupancy, c.successors, h, c.query);
     GlobalSearch search;

@@ -26,7 +26,7 @@ std::optional<GlobalRoute> LatticeRoutePlanner::plan(const AircraftState& from, 
   if (result.status != SearchStatus::found) return std::nullopt;
   GlobalRoute route;
   route.points = result.waypoints;
-  route.gate_points = result.gate_path_index;
+  route.gate_points = result.gate_waypoint_index;
   route.expanded = result.stats.expanded;
   route.revisited = result.stats.revisited;
   route.time_ms = result.time_ms;

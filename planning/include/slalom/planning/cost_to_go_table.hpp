@@ -33,7 +33,8 @@ struct LatticeSymmetry {
   }
 };
 
-// The optimal cost-to-go of the obstacle-free, unbounded lattice (paper §IV-C): for each first-octant
+// The optimal cost-to-go of the obstacle-free, unbounded lattice (paper §IV-C), helix moves
+// (lattice_helix.hpp) included: for each first-octant
 // start direction, Dijkstra from the origin gives the cost to every (offset, arrival direction) with
 // offset in [-r, r]^3, r = (region - 1) / 2. Other start directions use the symmetry. Costs are metres;
 // +infinity where the policy can never arrive (vertical arrivals under successive and alternating).
@@ -88,6 +89,7 @@ class CostToGoTable {
   VerticalPolicy policy_;
   Eigen::Vector3d cell_size_;
   Eigen::Vector3i half_width_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i shell_reach_ = Eigen::Vector3i::Zero();  // half-widths of the box holding every shell entry
   std::array<Canonical, Direction26::kCount> canonical_{};
   std::vector<double> costs_;                       // [slot][offset][arrival]
   std::array<std::vector<ShellCell>, 5> leave_shell_{};   // per start slot: cost to s; sorted by cost

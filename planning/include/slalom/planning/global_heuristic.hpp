@@ -22,7 +22,12 @@ namespace slalom::planning {
 //   bound farther out) and the
 //   cost of the cheapest 26-connected chain of free moves to the gate (CellCostToGo), which sees the
 //   known obstacles. Admissible; the fast choice for large cluttered worlds.
-enum class GlobalHeuristicKind { euclidean, precomputed, precomputed_admissible, obstacle_aware };
+// - per_leg: chosen per leg of the course: obstacle_aware on a long leg (where the
+//   free-lattice estimates drown in the detours they cannot see), precomputed_admissible on a shorter
+//   one (where the cell search costs more than it saves); the threshold is measured (global_search.cpp,
+//   docs/benchmarks.md). Admissible: the default.
+enum class GlobalHeuristicKind { euclidean, precomputed, precomputed_admissible, obstacle_aware, per_leg };
+
 
 constexpr std::string_view to_string(GlobalHeuristicKind k) {
   switch (k) {
@@ -30,6 +35,7 @@ constexpr std::string_view to_string(GlobalHeuristicKind k) {
     case GlobalHeuristicKind::precomputed: return "precomputed";
     case GlobalHeuristicKind::precomputed_admissible: return "precomputed-admissible";
     case GlobalHeuristicKind::obstacle_aware: return "obstacle-aware";
+    case GlobalHeuristicKind::per_leg: return "per-leg";
   }
   return "?";
 }
@@ -39,6 +45,7 @@ constexpr std::optional<GlobalHeuristicKind> parse_global_heuristic(std::string_
   if (s == "precomputed") return GlobalHeuristicKind::precomputed;
   if (s == "precomputed-admissible") return GlobalHeuristicKind::precomputed_admissible;
   if (s == "obstacle-aware") return GlobalHeuristicKind::obstacle_aware;
+  if (s == "per-leg") return GlobalHeuristicKind::per_leg;
   return std::nullopt;
 }
 
@@ -54,18 +61,27 @@ class GlobalHeuristic {
   const CostToGoTable* table() const { return table_.get(); }
 
   double leg(const Eigen::Vector3i& from, Direction26 parent, const Eigen::Vector3i& to, Direction26 arrival) const {
+    return leg_as(kind_, from, parent, to, arrival);
+  }
+  // The same under another kind sharing this table (per_leg picks one per leg; it is never passed).
+  double leg_as(GlobalHeuristicKind kind, const Eigen::Vector3i& from, Direction26 parent, const Eigen::Vector3i& to,
+                Direction26 arrival) const {
+    assert(kind != GlobalHeuristicKind::per_leg && (kind == GlobalHeuristicKind::euclidean || table_));
     const Eigen::Vector3i offset = to - from;
-    if (kind_ == GlobalHeuristicKind::euclidean) return offset.cast<double>().cwiseProduct(cell_size_).norm();
+    if (kind == GlobalHeuristicKind::euclidean) return offset.cast<double>().cwiseProduct(cell_size_).norm();
     if (table_->in_region(offset)) return table_->cost(parent, offset, arrival);
     // Outside the region every table kind is raised to the climb bound, which only binds on legs steeper
-    // than the lattice's diagonal climb (with a shallow mu_max the region is a few metres high).
-    return std::max(beyond_region(parent, offset, arrival),
-                    climb_metres(offset.z(), cell_size_, table_->policy()));
+    // than the lattice's diagonal climb (with a shallow mu_max the region is a few metres high). The last
+    // move is the arrival; when it does not climb towards the gate it is one move more than the climb.
+    const double climb = climb_metres(offset.z(), cell_size_, table_->policy());
+    const double arrival_extra = climb > 0.0 && arrival.dz() * offset.z() <= 0 ? arrival_length(arrival) : 0.0;
+    return std::max(beyond_region(kind, parent, offset, arrival), climb + arrival_extra);
   }
 
  private:
-  double beyond_region(Direction26 parent, const Eigen::Vector3i& offset, Direction26 arrival) const {
-    switch (kind_) {
+  double beyond_region(GlobalHeuristicKind kind, Direction26 parent, const Eigen::Vector3i& offset,
+                       Direction26 arrival) const {
+    switch (kind) {
       case GlobalHeuristicKind::precomputed: return table_->paper_estimate(parent, offset, arrival);
       case GlobalHeuristicKind::obstacle_aware:
         // The shell bound's turning terms matter only near the region; farther out the lattice-metric
@@ -73,10 +89,15 @@ class GlobalHeuristic {
         if (offset.cwiseAbs().maxCoeff() > 4 * table_->radius()) return table_->lattice_metres(offset);
         [[fallthrough]];
       case GlobalHeuristicKind::precomputed_admissible: return table_->admissible_estimate(parent, offset, arrival);
-      case GlobalHeuristicKind::euclidean: break;
+      case GlobalHeuristicKind::euclidean:
+      case GlobalHeuristicKind::per_leg: break;
     }
     assert(false);
     return 0.0;
+  }
+
+  double arrival_length(Direction26 d) const {  // on the cost grid, like the climb bound
+    return on_cost_grid(Eigen::Vector3d(d.dx() * cell_size_.x(), d.dy() * cell_size_.y(), d.dz() * cell_size_.z()).norm());
   }
 
   GlobalHeuristicKind kind_;

@@ -25,9 +25,11 @@ struct GlobalGate {
 
 struct GlobalPlannerSettings {
   VerticalPolicy policy = VerticalPolicy::successive;
-  GlobalHeuristicKind heuristic = GlobalHeuristicKind::precomputed;
+  GlobalHeuristicKind heuristic = GlobalHeuristicKind::per_leg;
   int region = 9;                 // edge of the precomputed cost-to-go cube, cells; odd
   double clearance_margin = 1.0;  // metres kept between a lattice segment and known obstacles
+  // The helix move on steep legs (lattice_helix.hpp); off only to measure what it saves.
+  bool helix_moves = true;
 };
 
 struct GlobalPlanRequest {
@@ -45,10 +47,18 @@ struct GlobalPlanResult {
   // found: from the start node through every gate to the cell one move past the last gate;
   // otherwise the best partial path (to the node with the lowest heuristic).
   std::vector<LatticeNode> path;
-  std::vector<Eigen::Vector3d> waypoints;     // the cell centres of `path`
-  std::vector<std::size_t> gate_path_index;  // per gate, the index in `path` of its cell (found only)
-  double cost = 0.0;                          // metres along `path`
-  SearchStats stats;
+  // The polyline to fly: the cell centres of `path`, each helix move (lattice_helix.hpp) drawn as its
+  // turn's chords between the two centres it joins.
+  std::vector<Eigen::Vector3d> waypoints;
+  std::vector<std::size_t> gate_path_index;      // per gate, the index in `path` of its cell (found only)
+  std::vector<std::size_t> gate_waypoint_index;  // per gate, the index in `waypoints` of its cell centre
+  double cost = 0.0;                              // metres along `path`
+  std::size_t helices = 0;                        // helix moves in `path`
+  // The gates the search got past: on a failed or stopped search, the leg it could not finish is the one
+  // to gate `gates_reached` (0: start to the first gate). Equal to the gate count when found.
+  std::size_t gates_reached = 0;
+  std::size_t gate_count = 0;  // gates in the request
+  SearchStats stats;  // also when the search failed: the expansions it spent
   double time_ms = 0.0;  // lattice set-up and search; the cost-to-go table is precomputed once per planner
   LatticeGeometry geometry;
 };

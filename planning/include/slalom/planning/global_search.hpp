@@ -2,6 +2,7 @@
 
 #include "slalom/planning/cell_cost_to_go.hpp"
 #include "slalom/planning/global_heuristic.hpp"
+#include "slalom/planning/lattice_helix.hpp"
 #include "slalom/planning/lattice_node.hpp"
 #include "slalom/planning/lattice_occupancy.hpp"
 #include "slalom/planning/lattice_successors.hpp"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace slalom::planning {
@@ -32,7 +34,7 @@ class GlobalProblem {
   using State = GlobalState;
 
   GlobalProblem(const LatticeOccupancy& occupancy, const SuccessorTable& successors,
-                const GlobalHeuristic& heuristic, GlobalQuery query);
+                const GlobalHeuristic& heuristic, GlobalQuery query, bool helix_moves = true);
 
   State start() const { return start_; }
   bool start_valid() const;
@@ -68,7 +70,41 @@ class GlobalProblem {
       next.next_gate = static_cast<std::uint16_t>(s.next_gate + (at_gate && d == parent ? 1 : 0));
       sink(next, move_length_[static_cast<std::size_t>(d.index())]);
     }
+    if (is_goal(s)) return;
+    const HelixReach reach = helix_reach(s.next_gate, cell);
+    if (reach.sign == 0 || !helix_allowed(parent, reach.sign, successors_->policy())) return;
+    State next = s;
+    next.direction = static_cast<std::uint8_t>(helix_arrival(parent, reach.sign).index());
+    for (int n = helix_.min_layers; n <= reach.layers; ++n) {
+      const Eigen::Vector3i c = cell + Eigen::Vector3i(0, 0, reach.sign * n);
+      if (!occupancy_->geometry().contains(c)) break;
+      if (!occupancy_->helix_side(cell, parent, reach.sign, n, helix_)) continue;
+      next.k = static_cast<std::uint16_t>(c.z());
+      sink(next, n * helix_layer_cost_);
+    }
   }
+
+  // The helix moves (lattice_helix.hpp) are offered only where they can pay: towards the next gate's
+  // layer, on a leg steeper than the lattice can climb in a straight line, and no more layers than that
+  // line leaves over (the layers to go less those the fewest moves across the horizontal offset climb,
+  // the arrival move not counted when it does not climb towards the gate).
+  // A fixed rule of the state, so the search graph is still a graph and A* stays optimal on it.
+  struct HelixReach {
+    int sign = 0;    // +1 up, -1 down, 0 no helix
+    int layers = 0;  // the largest helix offered
+  };
+  HelixReach helix_reach(std::size_t gate, const Eigen::Vector3i& cell) const {
+    if (!helix_.enabled()) return {};
+    const LatticeNode& g = query_.gates[gate];
+    const Eigen::Vector3i o = g.cell - cell;
+    // The straight line climbs one layer per move (alternating: per two), but not on the arrival move
+    // when that does not climb towards the gate.
+    const int moves = std::max(std::abs(o.x()), std::abs(o.y())) - (g.direction.dz() * o.z() <= 0 ? 1 : 0);
+    const int spare = std::abs(o.z()) - std::max(moves, 0) / helix_cells_per_layer_;
+    if (spare < helix_.min_layers) return {};
+    return {o.z() > 0 ? 1 : -1, std::min(spare, helix_.max_layers())};
+  }
+  const LatticeHelix& helix() const { return helix_; }
 
   const GlobalQuery& query() const { return query_; }
   std::uint16_t gate_count() const { return static_cast<std::uint16_t>(query_.gates.size()); }
@@ -83,9 +119,10 @@ class GlobalProblem {
   // From (cell, parent) to arriving at gate `gate` with its direction.
   double leg_estimate(std::size_t gate, const Eigen::Vector3i& cell, Direction26 parent) const {
     const LatticeNode& g = query_.gates[gate];
-    const double free_lattice = heuristic_->leg(cell, parent, g.cell, g.direction);
-    if (cell_costs_.empty()) return free_lattice;
-    return std::max(free_lattice, cell_costs_[gate].cost_from(cell));
+    const LegHeuristic& leg = legs_[gate];
+    const double free_lattice = heuristic_->leg_as(leg.kind, cell, parent, g.cell, g.direction);
+    if (!leg.cells) return free_lattice;
+    return std::max(free_lattice, leg.cells->cost_from(cell));
   }
 
   const LatticeOccupancy* occupancy_;
@@ -93,9 +130,16 @@ class GlobalProblem {
   const GlobalHeuristic* heuristic_;
   GlobalQuery query_;
   State start_;
-  std::vector<CellCostToGo> cell_costs_;  // per gate, obstacle-aware only
+  struct LegHeuristic {
+    GlobalHeuristicKind kind;             // never per_leg
+    std::unique_ptr<CellCostToGo> cells;  // obstacle-aware legs only
+  };
+  std::vector<LegHeuristic> legs_;  // per gate: the leg that ends at it
   std::vector<double> tail_;  // per gate: its exit move plus the lower bounds of every later leg
-  std::array<double, Direction26::kCount> move_length_{};
+  std::array<double, Direction26::kCount> move_length_{};  // on the cost grid (lattice_geometry.hpp)
+  LatticeHelix helix_;
+  double helix_layer_cost_ = 0.0;  // on the cost grid: a straight climb's cost under successive
+  int helix_cells_per_layer_ = 1;  // horizontal cells a straight climb needs per layer
   bool gates_passable_ = true;
 };
 

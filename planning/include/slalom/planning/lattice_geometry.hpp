@@ -30,13 +30,22 @@ inline double lattice_metres(const Eigen::Vector3i& cells, const Eigen::Vector3d
   return std::sqrt(horizontal * horizontal + vertical * vertical);
 }
 
+// The global search's costs are kept on a grid of 2^-32 m (rounded down): sums of such values below
+// 2^20 m are exact in a double, so paths of equal length get bitwise equal g + h and the search's
+// tie-break (lowest h first) walks a plateau of equally good paths depth-first instead of ordering it
+// by rounding noise. Rounding down keeps every estimate a lower bound.
+inline double on_cost_grid(double metres) {
+  constexpr double kUnit = 4294967296.0;  // 2^32
+  return std::floor(metres * kUnit) / kUnit;
+}
+
 // Under successive and alternating no move is vertical: every move that changes the layer also crosses a
 // cell horizontally, so a chain over `layers` layers costs at least |layers| sqrt(Sx^2 + Sz^2). When Sz is
 // much smaller than Sx (a shallow mu_max) this bounds steep legs far above lattice_metres(). A seminorm
 // that no single move exceeds, so as an estimate it is consistent. Zero under looping (vertical moves).
 inline double climb_metres(int layers, const Eigen::Vector3d& cell_size, VerticalPolicy policy) {
   if (policy == VerticalPolicy::looping) return 0.0;
-  return std::abs(layers) * std::hypot(cell_size.x(), cell_size.z());
+  return std::abs(layers) * on_cost_grid(std::hypot(cell_size.x(), cell_size.z()));  // exact: a multiple of the grid
 }
 
 // A regular grid of cells over an axis-aligned world box, centred in it. Cells are (i, j, k) with i

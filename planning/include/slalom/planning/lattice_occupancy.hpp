@@ -2,10 +2,13 @@
 
 #include "slalom/planning/direction26.hpp"
 #include "slalom/planning/lattice_geometry.hpp"
+#include "slalom/planning/lattice_helix.hpp"
 #include "slalom/planning/space_query.hpp"
 #include "slalom/planning/zeroed_array.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <unordered_map>
 
 namespace slalom::planning {
 
@@ -40,6 +43,13 @@ class LatticeOccupancy {
     return mask;
   }
 
+  // The side to which the helix of `layers` from `cell` along parent's heading, climbing (sign +1) or descending
+  // (-1), is collision-free (left tried first), or nullopt. The end cell must be in the lattice. Free
+  // means every chord, swept by the margin plus its deviation from the circle, and the vertical segment
+  // between the two centres (so that the cell chains of CellCostToGo stay a lower bound) are free.
+  std::optional<HelixSide> helix_side(const Eigen::Vector3i& cell, Direction26 parent, int sign, int layers,
+                                      const LatticeHelix& helix) const;
+
   // A hint that the cell at this linear index will be asked about soon.
   void prefetch(std::uint32_t cell_index) const { __builtin_prefetch(&moves_[cell_index]); }
 
@@ -66,6 +76,8 @@ class LatticeOccupancy {
   double clearance_unit_;
   mutable ZeroedArray<std::uint64_t> moves_;
   mutable std::uint64_t segment_queries_ = 0;
+  // (cell, heading, sign, layers) -> 0 blocked, 1 left, 2 right. Helices are asked only on steep legs: a map.
+  mutable std::unordered_map<std::uint64_t, std::uint8_t> helices_;
 };
 
 }  // namespace slalom::planning
