@@ -30,7 +30,7 @@ GlobalRoute LatticeRoutePlanner::plan(const AircraftState& from, std::span<const
   route.found = result.status == SearchStatus::found;
   if (!route.found) return route;
   route.points = result.waypoints;
-  route.gate_points = result.gate_path_index;
+  route.gate_points = result.gate_waypoint_index;
   return route;
 }
 
