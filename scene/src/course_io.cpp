@@ -205,7 +205,9 @@ void read_course(Reader& r, const Json& root, Course& c) {
   if (const Json* m = r.object(root, "", "octomap", false)) {
     OctomapRef ref;
     r.string(*m, "octomap", "file", ref.file, true);
-    r.unknown_fields(*m, "octomap", {"file"});
+    r.vec3(*m, "octomap", "translate", ref.translate);
+    r.number(*m, "octomap", "yaw_deg", ref.yaw_deg);
+    r.unknown_fields(*m, "octomap", {"file", "translate", "yaw_deg"});
     c.octomap = ref;
   }
   if (const Json* h = r.object(root, "", "home", false)) {
@@ -268,7 +270,8 @@ Json course_json(const Course& c) {
     j["known"] = o.known;
     root["obstacles"].push_back(std::move(j));
   }
-  if (c.octomap) root["octomap"] = {{"file", c.octomap->file}};
+  if (c.octomap)
+    root["octomap"] = {{"file", c.octomap->file}, {"translate", vec3_json(c.octomap->translate)}, {"yaw_deg", c.octomap->yaw_deg}};
   if (c.home) root["home"] = {{"lat", c.home->lat}, {"lon", c.home->lon}, {"alt", c.home->alt}};
   return root;
 }

@@ -175,6 +175,34 @@ TEST(Environment, DenseQueriesAgreeWithTheOctree) {
   }
 }
 
+TEST(Environment, SensingEqualsBuildingWithTheObstaclesKnown) {
+  Environment sensed(small_course(), kAssets);
+  sensed.sense({30, 30, 10}, 60);
+  Course all = small_course();
+  for (Obstacle& o : all.obstacles) o.known = true;
+  const Environment rebuilt(all, kAssets);
+  ASSERT_EQ(sensed.voxel_count(), rebuilt.voxel_count());
+  std::mt19937 rng(21);
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d p = random_point(rng, sensed.world());
+    ASSERT_EQ(sensed.point_free(p), rebuilt.point_free(p)) << p.transpose();
+    ASSERT_EQ(sensed.clearance(p, 100.0), rebuilt.clearance(p, 100.0)) << p.transpose();
+  }
+}
+
+TEST(Environment, AWorldOfBillionsOfVoxelsCostsOnlyItsObstacles) {
+  // 4800 m x 4800 m x 400 m at 1 m: 9.2e9 voxels, refused by the dense grid. The map holds one box.
+  Course c;
+  c.world = {Eigen::Vector3d(-2400, -2400, 0), Eigen::Vector3d(2400, 2400, 400)};
+  c.obstacles = {box({100, 100, 0}, {130, 120, 80})};
+  const Environment env(c, {});
+  EXPECT_FALSE(env.point_free({110, 110, 10}));
+  EXPECT_TRUE(env.point_free({-2000, 2000, 300}));
+  EXPECT_DOUBLE_EQ(env.clearance({-2000, 2000, 300}, 100.0), env.clearance_cap());
+  EXPECT_NEAR(env.clearance({125, 110, 90}, 100.0), 10.0, std::sqrt(3.0));
+  EXPECT_LT(env.footprint().bytes, 20'000'000u);  // the box and its 20 m shell, not the world
+}
+
 TEST(Environment, MissingMeshNamesTheFile) {
   Course c = small_course();
   std::get<MeshShape>(c.obstacles.back().shape).file = "meshes/missing.obj";

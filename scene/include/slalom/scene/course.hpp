@@ -77,6 +77,9 @@ struct Obstacle {
 
 struct OctomapRef {
   std::string file;  // relative to the course file's folder
+  // Placed in the world like a mesh: rotated about the vertical by yaw_deg, then moved by translate.
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+  double yaw_deg = 0.0;
   friend bool operator==(const OctomapRef&, const OctomapRef&) = default;
 };
 

@@ -2,7 +2,7 @@
 
 #include "slalom/planning/space_query.hpp"
 #include "slalom/scene/course.hpp"
-#include "slalom/scene/distance_field.hpp"
+#include "slalom/scene/sparse_map.hpp"
 #include "slalom/scene/voxel_grid.hpp"
 
 #include <Eigen/Core>
@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace slalom::scene {
@@ -30,8 +31,26 @@ struct SenseResult {
   std::vector<std::size_t> obstacles;  // indices into Course::obstacles sensed by this call
 };
 
-// The aircraft's map of a course: an OctoMap tree of the known obstacles and the course's `.bt` map, with
-// a dense occupancy bit grid and a banded distance field over the world beside it for fast queries.
+// What the map of a course costs, for validation and benchmarks.
+struct MapFootprint {
+  std::size_t occupied_voxels = 0;
+  std::size_t blocks = 0;        // 8^3 blocks allocated, over all layers
+  std::size_t field_blocks = 0;  // of which hold a clearance field
+  std::size_t bytes = 0;         // blocks, fields and hash tables
+};
+
+// An upper bound on what Environment(course, ..., settings) will allocate for the course's boxes and
+// spheres, from their bounds alone (nothing is voxelised): each obstacle's box grown by the clearance cap,
+// in 8^3 blocks, overlaps counted twice. Free space costs nothing, so a huge world with few obstacles is
+// cheap. Meshes and the `.bt` are not counted (their extent needs the file).
+MapFootprint estimate_map_footprint(const Course& course, const EnvironmentSettings& settings = {});
+
+// The aircraft's map of a course: sparse block maps (sparse_map.hpp) of the known obstacles and the
+// course's `.bt` map, so memory and build time follow the obstacles, not the world's volume. Obstacles are
+// at the course's resolution; a `.bt` finer than it keeps its own resolution in a layer of its own, in the
+// map's frame (placed by OctomapRef::translate and yaw_deg), with a coarse cover of it in a third layer so
+// clearance stays exact-to-a-voxel beyond the fine layer's small cap. The OctoMap tree (what we read and
+// write) is built on demand, in one batch, for the reference queries; no planning query walks it.
 // Unknown obstacles are voxelised up front and enter the map when sense() comes within range of them.
 // Const methods are safe to call concurrently; sense() must not run concurrently with them.
 class Environment final : public planning::SpaceQuery {
@@ -46,33 +65,42 @@ class Environment final : public planning::SpaceQuery {
   // Inside the world and in no occupied voxel.
   bool point_free(const Eigen::Vector3d& p) const override;
   // A lower bound on the distance from p to the nearest occupied voxel (as a cube) or world face, at most
-  // sqrt(3) voxels under the true value, capped at min(max_distance, clearance_cap()).
+  // sqrt(3) voxels of its layer under the true value, capped at min(max_distance, clearance_cap()).
   double clearance(const Eigen::Vector3d& p, double max_distance) const override;
   // margin <= 0: every voxel the segment passes through is free (exact voxel walk). margin > 0: sphere
   // tracing on clearance(); conservative, and false whenever margin >= clearance_cap().
   bool segment_free(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const override;
 
   // Inserts every not yet sensed unknown obstacle any part of which is within `range` of `position`.
+  // Touches only the blocks within the clearance cap of what it adds.
   SenseResult sense(const Eigen::Vector3d& position, double range);
   // Unknown obstacles not yet in the map (indices into Course::obstacles).
   std::vector<std::size_t> unsensed() const;
 
-  // The occupied voxels in the order they entered the map: voxels(n) returns those after the first n, so a
-  // renderer that remembers voxel_count() redraws incrementally.
-  std::size_t voxel_count() const { return cells_.size(); }
+  // The occupied voxels: those the map was built with first, then those sense() added in the order they
+  // entered, so voxels(n) returns those after the first n and a renderer that remembers voxel_count()
+  // redraws incrementally.
+  std::size_t voxel_count() const;
   std::vector<Voxel> voxels(std::size_t first = 0) const;
 
-  // The OctoMap reference path: search() in the tree.
+  // The OctoMap reference path: search() in the tree (at resolution(); a finer `.bt` is in it as the
+  // course-resolution voxels covering it). Built on the first call, updated with what sense() added since.
   bool octree_occupied(const Eigen::Vector3d& p) const;
   std::size_t octree_leaf_count() const;
   std::size_t octree_occupied_leaf_count() const;
 
   double resolution() const { return settings_.resolution; }
+  // The `.bt`'s own resolution where it is finer than resolution(), else resolution().
+  double finest_resolution() const;
   double clearance_cap() const { return cap_; }
   const WorldBounds& world() const { return world_; }
+  MapFootprint footprint() const;
+  // Things the user should know that did not stop the build, e.g. a `.bt` clipped to the world.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Octree;
+  struct FineMap;
   struct Pending {
     std::size_t obstacle = 0;
     ObstacleShape shape;
@@ -80,19 +108,19 @@ class Environment final : public planning::SpaceQuery {
     bool sensed = false;
   };
 
-  // Marks cells (clipped to the grid) occupied in the grid, the field and (unless they came from it) the
-  // tree; returns how many were new.
-  std::size_t insert(const std::vector<Eigen::Vector3i>& cells, bool into_tree);
   bool walk_free(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  Octree& synced_octree() const;  // built or brought up to date with sense()
 
   EnvironmentSettings settings_;
   WorldBounds world_;
   double cap_ = 0.0;
-  OccupancyGrid grid_;
-  DistanceField field_;
+  SparseMap map_;
+  std::unique_ptr<FineMap> fine_;
+  std::size_t built_voxels_ = 0;
+  std::vector<Eigen::Vector3i> sensed_cells_;
   std::unique_ptr<Octree> octree_;
-  std::vector<Eigen::Vector3i> cells_;
   std::vector<Pending> pending_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace slalom::scene

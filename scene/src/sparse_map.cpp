@@ -1,0 +1,319 @@
+#include "slalom/scene/sparse_map.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <limits>
+#include <stdexcept>
+
+namespace slalom::scene {
+
+namespace {
+
+constexpr std::uint32_t kFar = std::numeric_limits<std::uint32_t>::max();
+constexpr int kMaxBlocksPerAxis = 1 << 21;  // the key packs 21 bits an axis
+// A window of the transform holds at most this many cells (16 MB of scratch); larger batches are split.
+constexpr double kMaxWindowCells = 1 << 22;
+constexpr std::uint64_t kAll = ~std::uint64_t{0};
+constexpr std::uint64_t kColumn0 = 0x0101010101010101ull;  // x == 0 in every row of a slice
+constexpr std::uint64_t kColumn7 = kColumn0 << 7;
+constexpr std::uint64_t kRow0 = 0xFFull;                  // y == 0
+constexpr std::uint64_t kRow7 = kRow0 << 56;
+
+Eigen::Vector3i block_of(const Eigen::Vector3i& cell) { return {cell.x() >> 3, cell.y() >> 3, cell.z() >> 3}; }
+
+// Bits of a slice whose x lies in [x0, x1] and y in [y0, y1].
+std::uint64_t slice_mask(int x0, int x1, int y0, int y1) {
+  const std::uint64_t row = ((std::uint64_t{1} << (x1 + 1)) - 1) & ~((std::uint64_t{1} << x0) - 1);
+  std::uint64_t m = 0;
+  for (int y = y0; y <= y1; ++y) m |= row << (8 * y);
+  return m;
+}
+
+// One Felzenszwalb-Huttenlocher pass over a line: d[q] = min_p f[p] + (q - p)^2. Values >= far_from are
+// treated as absent (they cannot produce a result under the cap).
+void transform_line(const std::uint32_t* f, int n, std::uint32_t far_from, std::uint32_t* d, std::vector<int>& v,
+                    std::vector<double>& z) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= far_from) continue;
+    const double fq = static_cast<double>(f[q]) + static_cast<double>(q) * q;
+    double s = -std::numeric_limits<double>::infinity();
+    while (k >= 0) {
+      const int p = v[static_cast<std::size_t>(k)];
+      s = (fq - (static_cast<double>(f[p]) + static_cast<double>(p) * p)) / (2.0 * (q - p));
+      if (s > z[static_cast<std::size_t>(k)]) break;
+      --k;
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = k == 0 ? -std::numeric_limits<double>::infinity() : s;
+    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
+  }
+  if (k < 0) {
+    std::fill(d, d + n, kFar);
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(j) + 1] < q) ++j;
+    const std::int64_t dq = q - v[static_cast<std::size_t>(j)];
+    const std::int64_t value = dq * dq + f[v[static_cast<std::size_t>(j)]];
+    d[q] = value >= far_from ? kFar : static_cast<std::uint32_t>(value);
+  }
+}
+
+CellBox grown(const CellBox& b, int by) {
+  return {b.min - Eigen::Vector3i::Constant(by), b.max + Eigen::Vector3i::Constant(by)};
+}
+
+double volume(const CellBox& b) {
+  return b.empty() ? 0.0 : (b.max - b.min + Eigen::Vector3i::Ones()).cast<double>().prod();
+}
+
+}  // namespace
+
+SparseMap::SparseMap(const CellBox& box, int cap_cells)
+    : box_(box), block_min_(block_of(box.min)), cap_(cap_cells), cap2_(static_cast<std::uint16_t>(cap_cells * cap_cells)) {
+  assert(cap_cells >= 1 && cap_cells <= 255 && !box.empty());
+  if (((block_of(box.max) - block_min_).array() >= kMaxBlocksPerAxis).any())
+    throw std::invalid_argument("map: the world is more than 2^24 voxels wide on an axis at this resolution");
+}
+
+std::size_t SparseMap::bytes() const {
+  return slots_.capacity() * sizeof(Slot) + blocks_.capacity() * sizeof(Block) + field_blocks_ * sizeof(Field) +
+         dirty_.capacity() * sizeof(std::int32_t);
+}
+
+SparseMap::Block& SparseMap::block_at(const Eigen::Vector3i& block) {
+  if (2 * (blocks_.size() + 1) > slots_.size()) {
+    // Grow at half load; linear probing stays short.
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(std::max<std::size_t>(1024, 2 * old.size()), Slot{});
+    shift_ = 64 - std::countr_zero(slots_.size());
+    for (const Slot& s : old) {
+      if (s.key == kEmpty) continue;
+      std::size_t i = slot_of(s.key);
+      while (slots_[i].key != kEmpty) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = s;
+    }
+  }
+  const std::uint64_t key = key_of_block(block);
+  std::size_t i = slot_of(key);
+  for (; slots_[i].key != kEmpty; i = (i + 1) & (slots_.size() - 1))
+    if (slots_[i].key == key) return blocks_[static_cast<std::size_t>(slots_[i].block)];
+  slots_[i] = {key, static_cast<std::int32_t>(blocks_.size())};
+  Block& b = blocks_.emplace_back();
+  b.origin = block * kBlock;
+  return b;
+}
+
+void SparseMap::mark_dirty(Block& b) {
+  if (b.dirty) return;
+  b.dirty = true;
+  dirty_.push_back(static_cast<std::int32_t>(&b - blocks_.data()));
+}
+
+bool SparseMap::add(const Eigen::Vector3i& cell) {
+  if (!box_.contains(cell)) return false;
+  Block& b = block_at(block_of(cell));
+  const int i = offset(cell);
+  std::uint64_t& word = b.bits[static_cast<std::size_t>(i >> 6)];
+  const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+  if (word & bit) return false;
+  word |= bit;
+  ++occupied_;
+  mark_dirty(b);
+  return true;
+}
+
+std::size_t SparseMap::add(std::span<const Eigen::Vector3i> cells, std::vector<Eigen::Vector3i>* added) {
+  std::size_t n = 0;
+  for (const Eigen::Vector3i& c : cells)
+    if (add(c)) {
+      ++n;
+      if (added != nullptr) added->push_back(c);
+    }
+  return n;
+}
+
+std::size_t SparseMap::add(const CellBox& cells) {
+  const CellBox clipped = cells.intersected(box_);
+  if (clipped.empty()) return 0;
+  const std::size_t before = occupied_;
+  const Eigen::Vector3i lo = block_of(clipped.min), hi = block_of(clipped.max);
+  for (int bz = lo.z(); bz <= hi.z(); ++bz)
+    for (int by = lo.y(); by <= hi.y(); ++by)
+      for (int bx = lo.x(); bx <= hi.x(); ++bx) {
+        const Eigen::Vector3i origin = Eigen::Vector3i(bx, by, bz) * kBlock;
+        const Eigen::Vector3i a = (clipped.min - origin).cwiseMax(0), c = (clipped.max - origin).cwiseMin(kBlock - 1);
+        const std::uint64_t mask = slice_mask(a.x(), c.x(), a.y(), c.y());
+        Block& b = block_at({bx, by, bz});
+        for (int z = a.z(); z <= c.z(); ++z) {
+          std::uint64_t& w = b.bits[static_cast<std::size_t>(z)];
+          occupied_ += static_cast<std::size_t>(std::popcount(mask & ~w));
+          w |= mask;
+        }
+        mark_dirty(b);
+      }
+  return occupied_ - before;
+}
+
+// The occupied cells of b with a free (or unknown: outside the box, in no block) 6-neighbour: the nearest
+// occupied cell to any free cell is one of these, so they are the only sites the transform needs.
+std::array<std::uint64_t, SparseMap::kBlock> SparseMap::boundary(const Block& b) const {
+  const Eigen::Vector3i block = block_of(b.origin);
+  const auto neighbour = [&](int dx, int dy, int dz) -> const std::array<std::uint64_t, kBlock>* {
+    const Eigen::Vector3i n = block + Eigen::Vector3i(dx, dy, dz);
+    const Eigen::Vector3i probe = (n * kBlock).cwiseMax(box_.min).cwiseMin(box_.max);
+    if (block_of(probe) != n) return nullptr;  // the neighbour lies outside the box
+    const Block* nb = find(probe);
+    return nb != nullptr ? &nb->bits : nullptr;
+  };
+  static constexpr std::array<std::uint64_t, kBlock> kNone{};
+  const auto* xm = neighbour(-1, 0, 0);
+  const auto* xp = neighbour(1, 0, 0);
+  const auto* ym = neighbour(0, -1, 0);
+  const auto* yp = neighbour(0, 1, 0);
+  const auto* zm = neighbour(0, 0, -1);
+  const auto* zp = neighbour(0, 0, 1);
+  const auto& XM = xm ? *xm : kNone;
+  const auto& XP = xp ? *xp : kNone;
+  const auto& YM = ym ? *ym : kNone;
+  const auto& YP = yp ? *yp : kNone;
+  std::array<std::uint64_t, kBlock> out{};
+  for (int z = 0; z < kBlock; ++z) {
+    const std::uint64_t w = b.bits[static_cast<std::size_t>(z)];
+    if (w == 0) continue;
+    const std::size_t zi = static_cast<std::size_t>(z);
+    const std::uint64_t right = ((w >> 1) & ~kColumn7) | ((XP[zi] & kColumn0) << 7);  // (x+1) occupied
+    const std::uint64_t left = ((w << 1) & ~kColumn0) | ((XM[zi] & kColumn7) >> 7);
+    const std::uint64_t up = (w >> 8) | ((YP[zi] & kRow0) << 56);
+    const std::uint64_t down = (w << 8) | ((YM[zi] & kRow7) >> 56);
+    const std::uint64_t above = z < kBlock - 1 ? b.bits[zi + 1] : (zp ? (*zp)[0] : 0);
+    const std::uint64_t below = z > 0 ? b.bits[zi - 1] : (zm ? (*zm)[kBlock - 1] : 0);
+    out[zi] = w & ~(right & left & up & down & above & below);
+  }
+  return out;
+}
+
+void SparseMap::update_clearance() {
+  std::vector<Sites> sites;
+  sites.reserve(dirty_.size());
+  for (const std::int32_t id : dirty_) {
+    Block& b = blocks_[static_cast<std::size_t>(id)];
+    b.dirty = false;
+    Sites s{block_of(b.origin), boundary(b)};
+    if (std::any_of(s.bits.begin(), s.bits.end(), [](std::uint64_t w) { return w != 0; })) sites.push_back(s);
+  }
+  dirty_.clear();
+  if (!sites.empty()) transform(sites);
+  scratch_.clear();
+  scratch_.shrink_to_fit();
+}
+
+// Splits the blocks of sites until each window (their cell bounds grown by the cap) is small, or splitting
+// no longer saves volume: distant obstacles get windows of their own instead of one over all space.
+void SparseMap::transform(std::span<Sites> sites) {
+  const auto window_of = [&](std::span<const Sites> s) {
+    CellBox b{Eigen::Vector3i::Constant(std::numeric_limits<int>::max()), Eigen::Vector3i::Constant(std::numeric_limits<int>::min())};
+    for (const Sites& x : s) {
+      b.min = b.min.cwiseMin(x.block);
+      b.max = b.max.cwiseMax(x.block);
+    }
+    const CellBox cells{b.min * kBlock, b.max * kBlock + Eigen::Vector3i::Constant(kBlock - 1)};
+    return std::pair{b, grown(cells, cap_).intersected(box_)};
+  };
+  const auto [blocks, window] = window_of(sites);
+  const double v = volume(window);
+  if (sites.size() > 1) {
+    int axis = 0;
+    (blocks.max - blocks.min).maxCoeff(&axis);
+    const std::size_t half = sites.size() / 2;
+    std::nth_element(sites.begin(), sites.begin() + static_cast<std::ptrdiff_t>(half), sites.end(),
+                     [axis](const Sites& a, const Sites& b) { return a.block[axis] < b.block[axis]; });
+    const std::span<Sites> left = sites.first(half), right = sites.subspan(half);
+    if (v > kMaxWindowCells || volume(window_of(left).second) + volume(window_of(right).second) < 0.8 * v) {
+      transform(left);
+      transform(right);
+      return;
+    }
+  }
+  transform_window(window, sites);
+}
+
+void SparseMap::transform_window(const CellBox& window, std::span<const Sites> sites) {
+  const Eigen::Vector3i n = window.max - window.min + Eigen::Vector3i::Ones();
+  const auto at = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(y)) *
+               static_cast<std::size_t>(n.x()) +
+           static_cast<std::size_t>(x);
+  };
+  scratch_.assign(static_cast<std::size_t>(n.prod()), kFar);
+  std::vector<std::uint8_t> row_has_site(static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(n.z()), 0);
+  for (const Sites& s : sites)
+    for (int z = 0; z < kBlock; ++z)
+      for (std::uint64_t w = s.bits[static_cast<std::size_t>(z)]; w != 0; w &= w - 1) {
+        const int i = std::countr_zero(w);
+        const Eigen::Vector3i l = s.block * kBlock + Eigen::Vector3i(i & 7, i >> 3, z) - window.min;
+        scratch_[at(l.x(), l.y(), l.z())] = 0;
+        row_has_site[static_cast<std::size_t>(l.z()) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(l.y())] = 1;
+      }
+
+  const int longest = n.maxCoeff();
+  std::vector<std::uint32_t> in(static_cast<std::size_t>(longest)), out(static_cast<std::size_t>(longest));
+  std::vector<int> v(static_cast<std::size_t>(longest));
+  std::vector<double> zs(static_cast<std::size_t>(longest) + 1);
+  const std::uint32_t far_from = cap2_;
+  for (int k = 0; k < n.z(); ++k)
+    for (int j = 0; j < n.y(); ++j) {
+      if (!row_has_site[static_cast<std::size_t>(k) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(j)]) continue;
+      std::uint32_t* row = &scratch_[at(0, j, k)];
+      std::copy(row, row + n.x(), in.begin());
+      transform_line(in.data(), n.x(), far_from, row, v, zs);
+    }
+  const auto column = [&](auto&& index, int length) {
+    bool any = false;
+    for (int q = 0; q < length; ++q) any |= (in[static_cast<std::size_t>(q)] = scratch_[index(q)]) < far_from;
+    if (!any) return;
+    transform_line(in.data(), length, far_from, out.data(), v, zs);
+    for (int q = 0; q < length; ++q) scratch_[index(q)] = out[static_cast<std::size_t>(q)];
+  };
+  for (int k = 0; k < n.z(); ++k)
+    for (int i = 0; i < n.x(); ++i) column([&](int q) { return at(i, q, k); }, n.y());
+  for (int j = 0; j < n.y(); ++j)
+    for (int i = 0; i < n.x(); ++i) column([&](int q) { return at(i, j, q); }, n.z());
+
+  // Fold in by minimum, block by block; blocks with nothing under the cap are not created.
+  const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
+  for (int bz = lo.z(); bz <= hi.z(); ++bz)
+    for (int by = lo.y(); by <= hi.y(); ++by)
+      for (int bx = lo.x(); bx <= hi.x(); ++bx) {
+        const Eigen::Vector3i origin = Eigen::Vector3i(bx, by, bz) * kBlock;
+        const Eigen::Vector3i a = (window.min - origin).cwiseMax(0), c = (window.max - origin).cwiseMin(kBlock - 1);
+        bool near = false;
+        for (int z = a.z(); z <= c.z() && !near; ++z)
+          for (int y = a.y(); y <= c.y() && !near; ++y) {
+            const std::size_t base = at(origin.x() + a.x() - window.min.x(), origin.y() + y - window.min.y(), origin.z() + z - window.min.z());
+            for (int x = 0; x <= c.x() - a.x(); ++x) near |= scratch_[base + static_cast<std::size_t>(x)] < far_from;
+          }
+        if (!near) continue;
+        Block& b = block_at({bx, by, bz});
+        if (std::all_of(b.bits.begin(), b.bits.end(), [](std::uint64_t w) { return w == kAll; })) continue;
+        if (!b.field) {
+          b.field = std::make_unique<Field>();
+          b.field->fill(cap2_);
+          ++field_blocks_;
+        }
+        for (int z = a.z(); z <= c.z(); ++z)
+          for (int y = a.y(); y <= c.y(); ++y) {
+            const std::size_t base = at(origin.x() + a.x() - window.min.x(), origin.y() + y - window.min.y(), origin.z() + z - window.min.z());
+            std::uint16_t* cells = &(*b.field)[static_cast<std::size_t>((z << 6) | (y << 3) | a.x())];
+            for (int x = 0; x <= c.x() - a.x(); ++x) {
+              const std::uint32_t d2 = scratch_[base + static_cast<std::size_t>(x)];
+              if (d2 < cells[x]) cells[x] = static_cast<std::uint16_t>(d2);
+            }
+          }
+      }
+}
+
+}  // namespace slalom::scene
