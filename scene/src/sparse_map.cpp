@@ -259,29 +259,62 @@ void SparseMap::transform_window(const CellBox& window, std::span<const Sites> s
         row_has_site[static_cast<std::size_t>(l.z()) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(l.y())] = 1;
       }
 
+  // Three separable passes. Each pass works only on the lines that can hold a value under the cap, as
+  // the previous pass found them, and the z pass works on x-by-z tiles so it reads rows, not strides.
   const int longest = n.maxCoeff();
   std::vector<std::uint32_t> in(static_cast<std::size_t>(longest)), out(static_cast<std::size_t>(longest));
   std::vector<int> v(static_cast<std::size_t>(longest));
   std::vector<double> zs(static_cast<std::size_t>(longest) + 1);
   const std::uint32_t far_from = cap2_;
-  for (int k = 0; k < n.z(); ++k)
-    for (int j = 0; j < n.y(); ++j) {
-      if (!row_has_site[static_cast<std::size_t>(k) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(j)]) continue;
-      std::uint32_t* row = &scratch_[at(0, j, k)];
+  const auto nx = static_cast<std::size_t>(n.x()), ny = static_cast<std::size_t>(n.y()), nz = static_cast<std::size_t>(n.z());
+  // The index range of a line's values under the cap, or an empty range.
+  const auto reach = [&](const std::uint32_t* d, int length) {
+    int lo = 0, hi = length - 1;
+    while (lo < length && d[lo] >= far_from) ++lo;
+    while (hi >= lo && d[hi] >= far_from) --hi;
+    return std::pair{lo, hi};
+  };
+  std::vector<std::uint8_t> y_lines(nz * nx, 0);  // (k, i): the y line holds a value after the x pass
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j) {
+      if (!row_has_site[k * ny + j]) continue;
+      std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
       std::copy(row, row + n.x(), in.begin());
       transform_line(in.data(), n.x(), far_from, row, v, zs);
+      const auto [lo, hi] = reach(row, n.x());
+      for (int i = lo; i <= hi; ++i) y_lines[k * nx + static_cast<std::size_t>(i)] = 1;
     }
-  const auto column = [&](auto&& index, int length) {
-    bool any = false;
-    for (int q = 0; q < length; ++q) any |= (in[static_cast<std::size_t>(q)] = scratch_[index(q)]) < far_from;
-    if (!any) return;
-    transform_line(in.data(), length, far_from, out.data(), v, zs);
-    for (int q = 0; q < length; ++q) scratch_[index(q)] = out[static_cast<std::size_t>(q)];
-  };
-  for (int k = 0; k < n.z(); ++k)
-    for (int i = 0; i < n.x(); ++i) column([&](int q) { return at(i, q, k); }, n.y());
-  for (int j = 0; j < n.y(); ++j)
-    for (int i = 0; i < n.x(); ++i) column([&](int q) { return at(i, j, q); }, n.z());
+  std::vector<std::uint8_t> z_lines(ny * nx, 0);  // (j, i): the z line holds a value after the y pass
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (!y_lines[k * nx + i]) continue;
+      std::uint32_t* base = &scratch_[at(static_cast<int>(i), 0, static_cast<int>(k))];
+      for (std::size_t j = 0; j < ny; ++j) in[j] = base[j * nx];
+      transform_line(in.data(), n.y(), far_from, out.data(), v, zs);
+      for (std::size_t j = 0; j < ny; ++j) base[j * nx] = out[j];
+      const auto [lo, hi] = reach(out.data(), n.y());
+      for (int j = lo; j <= hi; ++j) z_lines[static_cast<std::size_t>(j) * nx + i] = 1;
+    }
+  std::vector<std::uint32_t> tile(nx * nz);
+  std::vector<std::size_t> columns;
+  for (std::size_t j = 0; j < ny; ++j) {
+    columns.clear();
+    for (std::size_t i = 0; i < nx; ++i)
+      if (z_lines[j * nx + i]) columns.push_back(i);
+    if (columns.empty()) continue;
+    for (std::size_t k = 0; k < nz; ++k) {
+      const std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
+      for (std::size_t c = 0; c < columns.size(); ++c) tile[c * nz + k] = row[columns[c]];
+    }
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      std::copy(&tile[c * nz], &tile[c * nz] + nz, in.begin());
+      transform_line(in.data(), n.z(), far_from, &tile[c * nz], v, zs);
+    }
+    for (std::size_t k = 0; k < nz; ++k) {
+      std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
+      for (std::size_t c = 0; c < columns.size(); ++c) row[columns[c]] = tile[c * nz + k];
+    }
+  }
 
   // Fold in by minimum, block by block; blocks with nothing under the cap are not created.
   const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
