@@ -239,7 +239,10 @@ bool Environment::walk_free(const Eigen::Vector3d& a, const Eigen::Vector3d& b) 
     return false;
   if (!fine_) return true;
   const SparseMap& fine = fine_->map;
-  return walk(fine_->local(a), fine_->local(b), fine_->resolution,
+  const Eigen::Vector3d la = fine_->local(a), lb = fine_->local(b);
+  const CellBox span{cell_of(la.cwiseMin(lb), fine_->resolution), cell_of(la.cwiseMax(lb), fine_->resolution)};
+  if (span.intersected(fine.box()).empty()) return true;  // nowhere near the map: no fine voxel to meet
+  return walk(la, lb, fine_->resolution,
               [&](const Eigen::Vector3i& c) { return fine.box().contains(c) && fine.occupied(c); });
 }
 

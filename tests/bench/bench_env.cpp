@@ -1,7 +1,11 @@
-// slalom-bench env: the environment's query throughput (dense bit grid and distance field against
-// OctoMap's search() and the exact analytic shapes, same points, same run), the time to build the map for
-// the default course and for geb079, and the time to sense an unknown obstacle into it.
+// slalom-bench env: the environment's query throughput (sparse block map against OctoMap's search() and
+// the exact analytic shapes, same points, same run), the time to build the map for the default course and
+// for geb079 (alone, and placed in the default course at its own resolution), and the time to sense an
+// unknown obstacle into it. `--boxes N` and `--city` instead build the map of N random boxes in a 600 m
+// world or of the generated city (5 km, 2000 buildings): one case a process, so peak RSS is that case's.
 #include "bench.hpp"
+
+#include "../support/city_generator.hpp"
 
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_io.hpp"
@@ -13,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -124,10 +129,59 @@ std::string queries_json(const QueryTimes& t) {
   return s;
 }
 
+std::string footprint_json(const scene::MapFootprint& f) {
+  char s[256];
+  std::snprintf(s, sizeof s, "{\"occupied_voxels\": %zu, \"blocks\": %zu, \"field_blocks\": %zu, \"map_mb\": %.1f}",
+                f.occupied_voxels, f.blocks, f.field_blocks, static_cast<double>(f.bytes) / 1e6);
+  return s;
+}
+
+// Boxes of 4-30 m sides and 5-100 m heights anywhere in a 600 m world, the default course's kind of obstacle.
+scene::Course random_boxes(int count, unsigned seed) {
+  scene::Course c;
+  c.world = {Eigen::Vector3d::Zero(), Eigen::Vector3d(600, 600, 200)};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d size(4 + 26 * u(rng), 4 + 26 * u(rng), 5 + 95 * u(rng));
+    const Eigen::Vector3d lo(u(rng) * (600 - size.x()), u(rng) * (600 - size.y()), 0.0);
+    c.obstacles.push_back({scene::BoxShape{lo, lo + size}, true});
+  }
+  return c;
+}
+
+// One map build, timed once (the big cases take seconds; their process is theirs alone).
+int run_build_case(const std::string& name, const scene::Course& course, const EnvironmentSettings& settings, bool json) {
+  const double cpu0 = cpu_ms();
+  std::optional<Environment> env;
+  const double wall = time_ms([&] { env.emplace(course, std::filesystem::path{}, settings); });
+  const double cpu = cpu_ms() - cpu0;
+  const scene::MapFootprint f = env->footprint();
+  if (json)
+    std::printf("{\"case\": \"%s\", \"obstacles\": %zu, \"world\": [%.0f, %.0f, %.0f], \"resolution\": 1.0, "
+                "\"clearance_cap\": %.1f, \"build\": {\"wall_ms\": %.1f, \"cpu_ms\": %.1f}, \"map\": %s, \"peak_rss_mb\": %.0f}\n",
+                name.c_str(), course.obstacles.size(), course.world.max.x(), course.world.max.y(), course.world.max.z(),
+                env->clearance_cap(), wall,
+                cpu, footprint_json(f).c_str(), static_cast<double>(peak_rss_bytes()) / 1e6);
+  else
+    std::printf("%s: %zu obstacles, build %.1f ms (cpu %.1f), %zu voxels in %zu blocks (%zu with a field), %.1f MB, "
+                "peak RSS %.0f MB\n",
+                name.c_str(), course.obstacles.size(), wall, cpu, f.occupied_voxels, f.blocks, f.field_blocks,
+                static_cast<double>(f.bytes) / 1e6, static_cast<double>(peak_rss_bytes()) / 1e6);
+  return 0;
+}
+
 int run(std::span<const std::string_view> args, bool json) {
   std::size_t n = 1000000;
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--queries") n = std::stoul(std::string(args[i + 1]));
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--queries" && i + 1 < args.size()) n = std::stoul(std::string(args[i + 1]));
+    if (args[i] == "--boxes" && i + 1 < args.size()) {
+      const int count = std::stoi(std::string(args[i + 1]));
+      return run_build_case(std::to_string(count) + " boxes", random_boxes(count, 13), {}, json);
+    }
+    // The flight bench's city settings: a 6 m cap keeps the buildings' shells to the streets' scale.
+    if (args[i] == "--city") return run_build_case("city", test::CityGenerator(13).make(), {1.0, 6.0}, json);
+  }
   const std::filesystem::path assets = std::filesystem::path(SLALOM_SOURCE_DIR) / "assets";
 
   const scene::CourseLoad load = scene::load_course(assets / "courses/default.course.json");
@@ -163,6 +217,13 @@ int run(std::span<const std::string_view> args, bool json) {
   const Environment geb(map, {}, fine);
   const QueryTimes gq = time_queries(geb, nullptr, n, 1.0, 0.2);  // indoors: 1 m moves, 0.2 m margin
 
+  // geb079 placed in the default course: obstacles at 1 m, the map at its own 0.08 m.
+  scene::Course placed = course;
+  placed.octomap = scene::OctomapRef{(assets / "maps/geb079.bt").string(), Eigen::Vector3d(250, 300, 0.3), 30.0};
+  const Cost build_placed = cost_of([&] { Environment(placed, dir); });
+  const Environment with_geb(placed, dir);
+  const QueryTimes pq = time_queries(with_geb, nullptr, n, 13.3, 2.0);
+
   const auto cost_json = [](const Cost& c) {
     char b[96];
     std::snprintf(b, sizeof b, "{\"wall_ms\": %.2f, \"cpu_ms\": %.2f}", c.wall_ms, c.cpu_ms);
@@ -172,11 +233,14 @@ int run(std::span<const std::string_view> args, bool json) {
     std::printf(
         "{\"queries\": %zu, \"default_course\": {\"resolution\": 1.0, \"clearance_cap\": %.1f, \"voxels\": %zu, "
         "\"build\": %s, \"sense_balloon\": %s, \"sense_nothing_in_range\": %s, \"queries_ns\": %s}, "
-        "\"geb079\": {\"resolution\": 0.08, \"voxels\": %zu, \"build\": %s, \"queries_ns\": %s}, "
+        "\"map\": %s, \"geb079\": {\"resolution\": 0.08, \"voxels\": %zu, \"build\": %s, \"queries_ns\": %s}, "
+        "\"default_with_geb079\": {\"map_resolution\": %.2f, \"build\": %s, \"map\": %s, \"queries_ns\": %s}, "
         "\"peak_rss_mb\": %.0f}\n",
         n, env.clearance_cap(), env.voxel_count(), cost_json(build_default).c_str(), cost_json(sense).c_str(),
-        cost_json(sense_nothing).c_str(), queries_json(dq).c_str(), geb.voxel_count(), cost_json(build_geb).c_str(),
-        queries_json(gq).c_str(), static_cast<double>(peak_rss_bytes()) / 1e6);
+        cost_json(sense_nothing).c_str(), queries_json(dq).c_str(), footprint_json(env.footprint()).c_str(),
+        geb.voxel_count(), cost_json(build_geb).c_str(), queries_json(gq).c_str(), with_geb.finest_resolution(),
+        cost_json(build_placed).c_str(), footprint_json(with_geb.footprint()).c_str(), queries_json(pq).c_str(),
+        static_cast<double>(peak_rss_bytes()) / 1e6);
     return 0;
   }
   const auto table = [](const char* name, const QueryTimes& t) {
@@ -194,6 +258,9 @@ int run(std::span<const std::string_view> args, bool json) {
   std::printf("geb079, 0.08 m: %zu voxels, build %.1f ms (cpu %.1f)\n", geb.voxel_count(), build_geb.wall_ms,
               build_geb.cpu_ms);
   table("geb079", gq);
+  std::printf("default course with geb079 at %.2f m: build %.1f ms (cpu %.1f)\n", with_geb.finest_resolution(),
+              build_placed.wall_ms, build_placed.cpu_ms);
+  table("default course with geb079", pq);
   return 0;
 }
 

@@ -1,5 +1,9 @@
 // slalom-bench flight: the two-phase runtime end to end on shipped courses (issue 4), per aircraft model.
+// `--city` flies the generated city instead (issue 13: 5 km, 2000 buildings, 10 gates); `--geb079` the
+// default course with the geb079 scan placed in it at its own resolution.
 #include "bench.hpp"
+
+#include "../support/city_generator.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/course_io.hpp"
@@ -13,24 +17,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json fly(const fs::path& course_file, const std::string& model) {
-  const auto load = scene::load_course(course_file);
-  if (!load.ok()) throw std::runtime_error(load.message());
+nlohmann::json fly(const std::string& name, const scene::Course& course, const fs::path& dir, const std::string& model,
+                   const scene::EnvironmentSettings& environment = {}) {
   scene::FlightOptions options;
   options.aircraft_model = model;
+  options.environment = environment;
   scene::CourseFlight flight;
   // Wall time of everything `slalom plan` does but writing files: primitives, map, global plan, flight.
-  const double total_ms = time_ms([&] { flight = scene::fly_course(*load.course, course_file.parent_path(), options); });
+  const double total_ms = time_ms([&] { flight = scene::fly_course(course, dir, options); });
   const auto& r = flight.result;
   std::vector<double> replan_ms;
   for (const auto& e : r.events)
     if (e.kind != planning::runtime::PlanEvent::Kind::global_initial) replan_ms.push_back(e.time_ms);
   return {
-      {"course", course_file.filename().string()},
+      {"course", name},
       {"model", model},
       {"status", planning::runtime::to_string(r.status)},
       {"gates_passed", r.gates_passed.size()},
-      {"gates", load.course->gates.size()},
+      {"gates", course.gates.size()},
       {"replans", r.replans},
       {"plan_and_fly_ms", total_ms},
       {"flight_time_s", r.trajectory.empty() ? 0.0 : r.trajectory.back().t},
@@ -42,17 +46,33 @@ nlohmann::json fly(const fs::path& course_file, const std::string& model) {
       {"replan_ms_max", replan_ms.empty() ? 0.0 : *std::max_element(replan_ms.begin(), replan_ms.end())},
       {"emergency_update_ms_p50", percentile(r.emergency_update_ms, 50)},
       {"emergency_update_ms_p99", percentile(r.emergency_update_ms, 99)},
+      {"peak_rss_mb", static_cast<double>(peak_rss_bytes()) / 1e6},
   };
 }
 
 int run(std::span<const std::string_view> args, bool json) {
   std::vector<std::string> models{"point-mass", "f16"};
-  if (!args.empty() && args[0] == "--point-mass-only") models = {"point-mass"};
   const fs::path courses = fs::path(SLALOM_SOURCE_DIR) / "assets/courses";
+  const auto load = [&](const char* name) {
+    auto l = scene::load_course(courses / name);
+    if (!l.ok()) throw std::runtime_error(l.message());
+    return *l.course;
+  };
   nlohmann::json out = {{"flights", nlohmann::json::array()}};
-  for (const auto& model : models)
-    for (const char* name : {"default.course.json", "ten-gates.course.json"})
-      out["flights"].push_back(fly(courses / name, model));
+  const std::string_view which = args.empty() ? "" : args[0];
+  if (which == "--city") {
+    // The city's streets are 30 m wide: a 6 m clearance cap keeps the map's shells to the streets' scale.
+    out["flights"].push_back(fly("city 13", test::CityGenerator(13).make(), {}, "point-mass", {1.0, 6.0}));
+  } else if (which == "--geb079") {
+    scene::Course c = load("default.course.json");
+    c.octomap = scene::OctomapRef{(fs::path(SLALOM_SOURCE_DIR) / "assets/maps/geb079.bt").string(),
+                                  Eigen::Vector3d(250, 300, 0.3), 30.0};
+    out["flights"].push_back(fly("default + geb079", c, courses, "point-mass"));
+  } else {
+    if (which == "--point-mass-only") models = {"point-mass"};
+    for (const auto& model : models)
+      for (const char* name : {"default.course.json", "ten-gates.course.json"}) out["flights"].push_back(fly(name, load(name), courses, model));
+  }
   if (json) {
     std::cout << out.dump(2) << "\n";
   } else {
