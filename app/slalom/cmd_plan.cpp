@@ -45,6 +45,8 @@ int run_plan(std::span<const std::string_view> raw) {
   std::cout << course_path << ": " << planning::runtime::to_string(r.status) << ", " << r.gates_passed.size() << "/"
             << course->gates.size() << " gates, " << r.replans << " replans, " << r.emergencies << " emergencies"
             << (r.reason.empty() ? "" : " (" + r.reason + ")") << "; wrote " << out_dir.string() << "/\n";
+  if (flight.initial_global && flight.initial_global->status != planning::SearchStatus::found)
+    std::cerr << course_path << ": " << scene::global_search_failure(*course, *flight.initial_global) << "\n";
   return r.status == planning::runtime::FlightStatus::ok ? kExitOk : kExitNotFlown;
 }
 

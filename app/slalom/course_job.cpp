@@ -17,8 +17,9 @@ const std::set<std::string, std::less<>>& flight_flags() {
 
 const char* const kFlightOptionsHelp =
     "planner options:\n"
-    "  --global-heuristic H   euclidean | precomputed (default; the paper's h*) | precomputed-admissible |\n"
-    "                         obstacle-aware (admissible, sees the known obstacles; fastest in clutter)\n"
+    "  --global-heuristic H   euclidean | precomputed (the paper's h*) | precomputed-admissible |\n"
+    "                         obstacle-aware (admissible, sees the known obstacles; fastest in clutter) |\n"
+    "                         per-leg (default: obstacle-aware on long legs, precomputed-admissible on short)\n"
     "  --region N             edge of the precomputed cost-to-go cube in cells, odd (default 9)\n"
     "  --vertical-policy P    looping | successive (default) | alternating\n"
     "  --aircraft-model M     point-mass | f16 (default: the course's aircraft.model)\n"
@@ -28,7 +29,7 @@ scene::FlightOptions flight_options(const Args& args) {
   scene::FlightOptions options;
   if (auto h = args.value("--global-heuristic")) {
     const auto kind = planning::parse_global_heuristic(*h);
-    if (!kind) throw UsageError{"--global-heuristic: expected euclidean, precomputed, precomputed-admissible or obstacle-aware, got '" + *h + "'"};
+    if (!kind) throw UsageError{"--global-heuristic: expected euclidean, precomputed, precomputed-admissible, obstacle-aware or per-leg, got '" + *h + "'"};
     options.global.heuristic = *kind;
   }
   if (auto p = args.value("--vertical-policy")) {

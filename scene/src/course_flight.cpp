@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -94,8 +95,30 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
   }
 
   flight.result = runtime.result();
+  flight.global_plans = global.results();
   if (!global.results().empty()) flight.initial_global = global.results().front();
   return flight;
+}
+
+namespace {
+
+// The leg a failed search was on, in course terms: the search planned the last `gate_count` gates.
+std::string failed_leg(const Course& course, const planning::GlobalPlanResult& search) {
+  const std::size_t first = course.gates.size() - std::min(search.gate_count, course.gates.size());
+  const std::size_t to = std::min(first + search.gates_reached, course.gates.size() - 1);
+  const std::string from = to == first ? (first == 0 ? std::string("start") : "the aircraft")
+                                       : course.gates[to - 1].id;
+  return from + " -> " + course.gates[to].id;
+}
+
+}  // namespace
+
+std::string global_search_failure(const Course& course, const planning::GlobalPlanResult& search) {
+  if (search.status == planning::SearchStatus::found || course.gates.empty()) return "";
+  char time[32];
+  std::snprintf(time, sizeof time, "%.0f", search.time_ms);
+  return "global search " + std::string(planning::to_string(search.status)) + " after " +
+         std::to_string(search.stats.expanded) + " expansions (" + time + " ms) on the leg " + failed_leg(course, search);
 }
 
 std::vector<planning::AircraftState> flown_states(const CourseFlight& flight) {
@@ -128,9 +151,23 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
   using nlohmann::json;
   const auto& r = flight.result;
   json events = json::array();
-  for (const auto& e : r.events)
-    events.push_back({{"kind", planning::runtime::to_string(e.kind)}, {"t", e.t}, {"success", e.success},
-                      {"expanded", e.expanded}, {"time_ms", e.time_ms}});
+  std::size_t global_search = 0;
+  for (const auto& e : r.events) {
+    json event = {{"kind", planning::runtime::to_string(e.kind)}, {"t", e.t}, {"success", e.success},
+                  {"expanded", e.expanded}, {"time_ms", e.time_ms}};
+    const bool global = e.kind == planning::runtime::PlanEvent::Kind::global_initial ||
+                        e.kind == planning::runtime::PlanEvent::Kind::global_replan;
+    // The runtime sees only routes; a failed search's expansions and leg come from its result.
+    if (global && global_search < flight.global_plans.size()) {
+      const planning::GlobalPlanResult& search = flight.global_plans[global_search++];
+      event["expanded"] = search.stats.expanded;
+      if (search.status != planning::SearchStatus::found && !course.gates.empty()) {
+        event["search"] = std::string(planning::to_string(search.status));
+        event["failed_leg"] = failed_leg(course, search);
+      }
+    }
+    events.push_back(event);
+  }
   json gates = json::array();
   for (const auto& p : r.gates_passed)
     gates.push_back({{"gate", course.gates[p.gate].id}, {"t", p.t}, {"offset", p.offset},

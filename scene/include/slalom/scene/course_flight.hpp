@@ -35,6 +35,8 @@ struct CourseFlight {
   planning::AircraftLimits limits;
   planning::runtime::RuntimeResult result;
   std::optional<planning::GlobalPlanResult> initial_global;
+  // Every global search, found or not, in the order of the runtime's global plan events.
+  std::vector<planning::GlobalPlanResult> global_plans;
 };
 
 // The aircraft block's limits, as the point-mass model flies them.
@@ -52,6 +54,10 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
 
 // The flown trajectory as the mission exporter's samples (mission_export.hpp), at the course's speed.
 std::vector<planning::AircraftState> flown_states(const CourseFlight& flight);
+
+// Why a global search found no route, for messages: "stopped after N expansions (T ms) on the leg
+// start -> G1" (the leg from the last gate it got past to the next). Empty for a found route.
+std::string global_search_failure(const Course& course, const planning::GlobalPlanResult& search);
 
 // The files of course-format.md.
 std::string trajectory_csv(const planning::runtime::RuntimeResult& result);
