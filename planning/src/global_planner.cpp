@@ -87,7 +87,9 @@ GlobalPlanResult global_plan_result(const GlobalSearch& search, const GlobalProb
   r.geometry = problem.geometry();
   r.gate_count = problem.gate_count();
   if (search.nodes().empty()) return r;  // invalid start
-  for (const auto& n : search.nodes()) r.gates_reached = std::max<std::size_t>(r.gates_reached, n.state.next_gate);
+  // Expanded nodes only: an open node past a gate is not yet a path the search has settled.
+  for (const auto& n : search.nodes())
+    if (n.status == NodeStatus::closed) r.gates_reached = std::max<std::size_t>(r.gates_reached, n.state.next_gate);
   const std::vector<GlobalState> states = search.path_states();
   const LatticeHelix& helix = problem.helix();
   std::size_t previous_waypoint = 0;  // of states[k - 1]
@@ -203,6 +205,8 @@ GlobalPlanResult GlobalPlanner::plan(const GlobalPlanRequest& request, const Sto
       append_leg(r, part, k);
       if (part.status != SearchStatus::found) {
         r.status = part.status;
+        r.gate_path_index.clear();  // found only, as for one search
+        r.gate_waypoint_index.clear();
         break;
       }
       const Direction26 d = q.gates[k].direction;
