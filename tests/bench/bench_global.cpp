@@ -1,21 +1,27 @@
-// slalom-bench global [--json] [--queries N] [--part table|growth]: the paper's Table I (Euclidean vs precomputed h* on a
-// 50^3 lattice with obstacles, random start and goal nodes from a fixed seed), the precompute time of
-// each table, how far the paper's outside-region rule overestimates, and how the cost grows with the
-// world (100^3, 200^3 corner to corner).
+// slalom-bench global [--json] [--queries N] [--part table|growth|steep]: the paper's Table I (Euclidean vs precomputed h*
+// on a 50^3 lattice with obstacles, random start and goal nodes from a fixed seed), the precompute time
+// of each table, how far the paper's outside-region rule overestimates, how the cost grows with the
+// world (100^3, 200^3 corner to corner), and the F-16's initial plan on legs steeper than its climb
+// limit, with and without the helix move.
 
 #include "bench.hpp"
 
 #include "../planning/global_test_world.hpp"
+#include "slalom/planning/f16/f16_aircraft_model.hpp"
 #include "slalom/planning/global_planner.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 namespace slalom::bench {
 namespace {
@@ -107,13 +113,55 @@ std::vector<GlobalQuery> random_queries(const World& w, int count) {
   return out;
 }
 
+constexpr int kLongLegCells = 32;  // global_search.cpp's threshold, to split the rows' times by leg length
+
 struct HeuristicRow {
   std::string name;
   double precompute_ms = 0, precompute_cpu_ms = 0;
   int found = 0, suboptimal = 0;
   double worst_excess = 0;  // largest (cost / optimal cost - 1) over the queries
   std::vector<double> expanded, revisited, generated, time_ms, cpu_ms;
+  std::vector<double> time_ms_short, time_ms_long;  // legs up to / beyond 32 cells across
 };
+
+// Steep legs for the F-16 (10-degree climb limit), where the lattice must spiral.
+struct SteepRow {
+  std::string name;
+  bool helix;
+  GlobalHeuristicKind kind;
+  std::vector<double> time_ms, expanded;
+  int found = 0, runs = 0;
+  double cost_sum = 0;
+};
+
+// Issue 12's course (the leg G1 -> G2 climbs 146 m over 295 m, G2 -> G3 descends 56 m over 250 m) and
+// `fresh` random two-gate courses in the same world, seed 7: gates 200-450 m apart in plan view at any
+// heading, climbing or descending 0.25-0.6 of that distance (14-31 degrees).
+std::vector<GlobalPlanRequest> steep_requests(const AircraftLimits& limits, const BoxWorld& space, int fresh) {
+  GlobalPlanRequest base;
+  base.world_max = {650, 650, 300};
+  base.limits = limits;
+  base.space = &space;
+  std::vector<GlobalPlanRequest> out;
+  GlobalPlanRequest issue = base;
+  issue.start = {{60, 300, 60}, 0.0, 0.0};
+  issue.gates = {{{260, 300, 60}, {1, 0, 0}}, {{555, 300, 206}, {1, 0, 0}}, {{400, 500, 150}, {-1, 0, 0}}};
+  out.push_back(issue);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  while (static_cast<int>(out.size()) < fresh + 1) {
+    const double yaw = 2 * std::numbers::pi * u(rng), gate_yaw = 2 * std::numbers::pi * u(rng);
+    const double distance = 200 + 250 * u(rng), climb = (u(rng) < 0.5 ? -1 : 1) * distance * (0.25 + 0.35 * u(rng));
+    const Eigen::Vector3d a(80 + 490 * u(rng), 80 + 490 * u(rng), climb > 0 ? 40 + 40 * u(rng) : 220 + 40 * u(rng));
+    const Eigen::Vector3d b = a + Eigen::Vector3d(distance * std::cos(yaw), distance * std::sin(yaw), climb);
+    if ((b.head<2>().array() < 80).any() || (b.head<2>().array() > 570).any() || b.z() < 30 || b.z() > 270) continue;
+    GlobalPlanRequest r = base;
+    r.start = {a, gate_yaw, 0.0};
+    r.gates = {{b, Eigen::Vector3d(std::cos(gate_yaw + 1), std::sin(gate_yaw + 1), 0)}};
+    out.push_back(r);
+  }
+  return out;
+}
 
 struct GrowthRow {
   int cells;
@@ -162,7 +210,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
     if (args[i] == "--queries") queries = std::stoi(std::string(args[i + 1]));
     if (args[i] == "--part") part = std::string(args[i + 1]);
   }
-  if (part == "growth") queries = 0;
+  if (part == "growth" || part == "steep") queries = 0;
   const std::string load = load_average();
 
   // Table I.
@@ -188,6 +236,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
       {"precomputed-admissible-9", GlobalHeuristicKind::precomputed_admissible, 9},
       {"precomputed-admissible-15", GlobalHeuristicKind::precomputed_admissible, 15},
       {"obstacle-aware-9", GlobalHeuristicKind::obstacle_aware, 9},
+      {"per-leg-9", GlobalHeuristicKind::per_leg, 9},
   };
   std::map<int, std::shared_ptr<const CostToGoTable>> tables;
   std::vector<HeuristicRow> rows;
@@ -223,6 +272,8 @@ int run_global(std::span<const std::string_view> args, bool json) {
       }
       row.cpu_ms.push_back(thread_cpu_ms() - c0);
       row.time_ms.push_back(ms);
+      const bool long_leg = (qs[q].gates[0].cell - qs[q].start.cell).head<2>().cwiseAbs().maxCoeff() > kLongLegCells;  // as per-leg decides
+      (long_leg ? row.time_ms_long : row.time_ms_short).push_back(ms);
       row.expanded.push_back(static_cast<double>(search.stats().expanded));
       row.revisited.push_back(static_cast<double>(search.stats().revisited));
       row.generated.push_back(static_cast<double>(search.stats().generated));
@@ -244,7 +295,7 @@ int run_global(std::span<const std::string_view> args, bool json) {
   std::vector<GrowthRow> growth;
   world.reset();
   for (const int n : {100, 200}) {
-    if (part == "table") break;
+    if (part == "table" || part == "steep") break;
     const Eigen::Vector3d size = Eigen::Vector3d::Constant(n).cwiseProduct(cell);
     const BoxWorld space(Eigen::Vector3d::Zero(), size, obstacle_field(size));
     GlobalPlanRequest request;
@@ -255,8 +306,8 @@ int run_global(std::span<const std::string_view> args, bool json) {
     request.settings.clearance_margin = kMargin;
     GlobalPlanner planner;
     // Obstacle-aware first: peak RSS is a high-water mark, so its row shows its own peak.
-    for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::precomputed,
-                                           GlobalHeuristicKind::precomputed_admissible}) {
+    for (const GlobalHeuristicKind kind : {GlobalHeuristicKind::obstacle_aware, GlobalHeuristicKind::per_leg,
+                                           GlobalHeuristicKind::precomputed, GlobalHeuristicKind::precomputed_admissible}) {
       if (n == 200 && kind == GlobalHeuristicKind::precomputed_admissible) continue;  // minutes on this machine
       request.settings.heuristic = kind;
       planner.table_for(request);  // precomputed once per planner, not part of the query
@@ -267,6 +318,42 @@ int run_global(std::span<const std::string_view> args, bool json) {
       std::cerr << "global: " << n << "^3 " << growth.back().heuristic << ": " << r.stats.expanded << " expanded, "
                 << r.time_ms << " ms\n";
     }
+  }
+
+  // Steep legs: the F-16's measured limits, the initial plan as `slalom plan` makes it (2 M expansions).
+  std::vector<SteepRow> steep;
+  if (part == "all" || part == "steep") {
+    const AircraftLimits f16 = f16::f16_limits(f16::F16ModelConfig{}, 2.0);
+    const BoxWorld space(Eigen::Vector3d::Zero(), {650, 650, 300});
+    const std::vector<GlobalPlanRequest> requests = steep_requests(f16, space, 10);
+    for (const auto& [name, helix, kind] : {std::tuple{"helix, precomputed", true, GlobalHeuristicKind::precomputed},
+                                            std::tuple{"helix, per-leg", true, GlobalHeuristicKind::per_leg},
+                                            std::tuple{"no helix, precomputed", false, GlobalHeuristicKind::precomputed}}) {
+      SteepRow row;
+      row.name = name;
+      row.helix = helix;
+      row.kind = kind;
+      steep.push_back(row);
+    }
+    GlobalPlanner planner;
+    for (SteepRow& row : steep)
+      for (std::size_t i = 0; i < requests.size(); ++i) {
+        if (!row.helix && i > 0) break;  // 2 M expansions: the issue's course only
+        GlobalPlanRequest r = requests[i];
+        r.settings.helix_moves = row.helix;
+        r.settings.heuristic = row.kind;
+        planner.table_for(r);
+        const GlobalPlanResult p = planner.plan(r, StopCondition::after_expansions(2'000'000));
+        ++row.runs;
+        row.time_ms.push_back(p.time_ms);
+        row.expanded.push_back(static_cast<double>(p.stats.expanded));
+        if (p.status == SearchStatus::found) {
+          ++row.found;
+          row.cost_sum += p.cost;
+        }
+        std::cerr << "global: steep " << i << " " << row.name << ": " << to_string(p.status) << ", "
+                  << p.stats.expanded << " expanded, " << p.time_ms << " ms, " << p.helices << " helices\n";
+      }
   }
 
   std::ostringstream out;
@@ -286,7 +373,9 @@ int run_global(std::span<const std::string_view> args, bool json) {
           << ", \"cpu_ms_mean\": " << mean(r.cpu_ms) << ", \"cpu_ms_median\": " << median(r.cpu_ms)
           << ", \"found\": " << r.found << ", \"suboptimal\": " << r.suboptimal
           << ", \"worst_cost_excess\": " << r.worst_excess << ", \"precompute_ms\": " << r.precompute_ms
-          << ", \"precompute_cpu_ms\": " << r.precompute_cpu_ms << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+          << ", \"precompute_cpu_ms\": " << r.precompute_cpu_ms << ", \"time_ms_median_short_legs\": "
+          << median(r.time_ms_short) << ", \"time_ms_median_long_legs\": " << median(r.time_ms_long) << "}"
+          << (i + 1 < rows.size() ? "," : "") << "\n";
     }
     out << " ],\n \"paper_rule_admissibility\": {\"region\": " << adm.region << ", \"truth_region\": " << adm.truth_region
         << ", \"entries\": " << adm.entries << ", \"overestimated\": " << adm.over << ", \"max_over_m\": " << adm.max_over_m
@@ -298,6 +387,16 @@ int run_global(std::span<const std::string_view> args, bool json) {
           << ", \"generated\": " << g.stats.generated << ", \"time_ms\": " << g.time_ms << ", \"cpu_ms\": " << g.cpu_ms
           << ", \"cost_m\": " << g.cost << ", \"peak_rss_mb\": " << g.peak_rss_mb << "}"
           << (i + 1 < growth.size() ? "," : "") << "\n";
+    }
+    out << " ],\n \"steep_f16\": [\n";
+    for (std::size_t i = 0; i < steep.size(); ++i) {
+      const SteepRow& r = steep[i];
+      out << "  {\"name\": \"" << r.name << "\", \"runs\": " << r.runs << ", \"found\": " << r.found
+          << ", \"issue_course_ms\": " << (r.time_ms.empty() ? 0.0 : r.time_ms[0])
+          << ", \"issue_course_expanded\": " << (r.expanded.empty() ? 0.0 : r.expanded[0])
+          << ", \"time_ms_median\": " << median(r.time_ms) << ", \"time_ms_max\": "
+          << (r.time_ms.empty() ? 0.0 : *std::max_element(r.time_ms.begin(), r.time_ms.end()))
+          << ", \"expanded_median\": " << median(r.expanded) << "}" << (i + 1 < steep.size() ? "," : "") << "\n";
     }
     out << " ]}\n";
   } else {
@@ -316,6 +415,10 @@ int run_global(std::span<const std::string_view> args, bool json) {
       out << g.cells << "^3 corner to corner, " << g.heuristic << ": " << to_string(g.status) << ", "
           << g.stats.expanded << " expanded, " << g.time_ms << " ms (cpu " << g.cpu_ms << "), peak RSS " << g.peak_rss_mb
           << " MB\n";
+    for (const SteepRow& r : steep)
+      out << "steep F-16 legs, " << r.name << ": " << r.found << "/" << r.runs << " found, issue course "
+          << (r.time_ms.empty() ? 0.0 : r.time_ms[0]) << " ms, median " << median(r.time_ms) << " ms, max "
+          << (r.time_ms.empty() ? 0.0 : *std::max_element(r.time_ms.begin(), r.time_ms.end())) << " ms\n";
   }
   std::cout << out.str();
   return 0;
