@@ -57,11 +57,13 @@ TEST(CityGenerator, BuildingsAndGatesMeetTheSpecOnFreshSeeds) {
 }
 
 TEST(CityGenerator, TheCitysMapCostsItsBuildingsNotItsVolume) {
-  // 7.5e9 voxels of world at 1 m; the map holds the buildings and their shells only.
+  // 7.5e9 voxels of world at 1 m (937 MB as bare occupancy bits); the map holds the buildings and their
+  // shells only.
   test::CitySpec spec;
-  spec.buildings = 200;
+  spec.buildings = 50;
   const Course c = test::CityGenerator(5, spec).make();
-  const Environment env(c, {}, EnvironmentSettings{1.0, 6.0});
+  const EnvironmentSettings settings{1.0, 6.0};
+  const Environment env(c, {}, settings);
   const BoxShape& b = std::get<BoxShape>(c.obstacles.front().shape);
   EXPECT_FALSE(env.point_free(0.5 * (b.min + b.max)));
   EXPECT_TRUE(env.point_free(Eigen::Vector3d(b.min.x() - 1.5, b.min.y() + 1, 5)));
@@ -69,7 +71,13 @@ TEST(CityGenerator, TheCitysMapCostsItsBuildingsNotItsVolume) {
   const double c4 = env.clearance(Eigen::Vector3d(b.min.x() - 4.5, 0.5 * (b.min.y() + b.max.y()), 5), 10.0);
   EXPECT_LE(c4, 4.5);
   EXPECT_GE(c4, 3.5 - std::sqrt(3.0));
-  EXPECT_LT(env.footprint().bytes, 600'000'000u);
+  const MapFootprint used = env.footprint();
+  EXPECT_LT(used.bytes, 100'000'000u);
+  // The estimate validation uses bounds what the build allocates, from the obstacles alone.
+  const MapFootprint estimate = estimate_map_footprint(c, settings);
+  EXPECT_GE(estimate.bytes, used.bytes);
+  EXPECT_GE(estimate.blocks, used.blocks);
+  EXPECT_LT(estimate.bytes, 4 * used.bytes);  // and is not wildly loose
 }
 
 }  // namespace
