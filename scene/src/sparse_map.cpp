@@ -214,13 +214,29 @@ void SparseMap::update_clearance() {
 // Splits the blocks of sites until each window (their cell bounds grown by the cap) is small, or splitting
 // no longer saves volume: distant obstacles get windows of their own instead of one over all space.
 void SparseMap::transform(std::span<Sites> sites) {
+  // The window is the sites' own cell bounds grown by the cap, not their blocks': a 15 m balloon's
+  // window shrinks by a third.
   const auto window_of = [&](std::span<const Sites> s) {
     CellBox b{Eigen::Vector3i::Constant(std::numeric_limits<int>::max()), Eigen::Vector3i::Constant(std::numeric_limits<int>::min())};
+    CellBox cells = b;
     for (const Sites& x : s) {
       b.min = b.min.cwiseMin(x.block);
       b.max = b.max.cwiseMax(x.block);
+      std::uint64_t any = 0;
+      int z0 = kBlock, z1 = -1;
+      for (int z = 0; z < kBlock; ++z)
+        if (const std::uint64_t w = x.bits[static_cast<std::size_t>(z)]; w != 0) {
+          any |= w;
+          z0 = std::min(z0, z);
+          z1 = z;
+        }
+      std::uint64_t columns = 0;
+      for (std::uint64_t rows = any; rows != 0; rows >>= 8) columns |= rows & 0xFF;
+      const Eigen::Vector3i lo(std::countr_zero(columns), std::countr_zero(any) / 8, z0);
+      const Eigen::Vector3i hi(63 - std::countl_zero(columns), (63 - std::countl_zero(any)) / 8, z1);
+      cells.min = cells.min.cwiseMin(x.block * kBlock + lo);
+      cells.max = cells.max.cwiseMax(x.block * kBlock + hi);
     }
-    const CellBox cells{b.min * kBlock, b.max * kBlock + Eigen::Vector3i::Constant(kBlock - 1)};
     return std::pair{b, grown(cells, cap_).intersected(box_)};
   };
   const auto [blocks, window] = window_of(sites);
