@@ -1,7 +1,11 @@
+#include "budget.hpp"
 #include "command.hpp"
 #include "course_job.hpp"
 
 #include "slalom/scene/mission_export.hpp"
+#include "slalom/scene/safe_file.hpp"
+
+#include <filesystem>
 
 #include <iostream>
 
@@ -11,6 +15,8 @@ namespace {
 
 int run_export(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
+  flags.insert(input_flags().begin(), input_flags().end());
+  flags.insert(budget_flags().begin(), budget_flags().end());
   flags.insert({"--format", "--out"});
   const Args args(raw, flags);
   const std::string path = args.positional_at(0, "COURSE");
@@ -20,12 +26,30 @@ int run_export(std::span<const std::string_view> raw) {
   if (!format) throw UsageError{"--format: unknown format '" + format_name + "' (qgc-plan, wpl, kml, csv or gltf)"};
   const std::string out = args.required("--out");
 
-  const scene::FlightOptions options = flight_options(args);
+  scene::FlightOptions options = flight_options(args);
+  const scene::FileLimits limits = file_limits(args);
+  const ResourceBudget budget = budget_from(args);
 
-  const auto course = load_course_or_report(path);
+  // A failed export leaves no file that could pass for its own (a .gltf also has its .bin).
+  std::vector<std::filesystem::path> outputs{out};
+  if (*format == scene::ExportFormat::gltf && std::filesystem::path(out).extension() != ".glb")
+    outputs.push_back(std::filesystem::path(out).replace_extension(".bin"));
+  for (const auto& stuck : scene::remove_outputs(outputs)) {
+    std::cerr << "slalom export: cannot remove the earlier " << stuck.string() << "\n";
+    return kExitBadInput;
+  }
+  const BudgetGuard guard(budget, "slalom export", outputs);
+  options.cancel = guard.cancel();
+
+  const auto course = load_course_or_report(path, limits);
   if (!course) return kExitBadInput;
   const auto flight = fly_or_report(*course, path, options);
   if (!flight) return kExitBadInput;
+  if (guard.expired()) {
+    std::cerr << "slalom export: " << path << ": " << guard.expiry_message() << "; nothing written\n";
+    return kExitOutOfBudget;
+  }
+  set_phase("writing the export");
   try {
     scene::export_mission(*course, scene::flown_states(*flight), *format, out);
   } catch (const scene::MissionExportError& e) {
@@ -49,9 +73,11 @@ const bool registered = register_command({
     "The course is planned and flown first (as `slalom plan`); the mission follows the flown path, thinned\n"
     "to gates and turn points. Geographic coordinates are taken around the course's `home` (default in\n"
     "docs/file-formats.md).\n\n"
-    + std::string(kFlightOptionsHelp) +
-    "\nExit status: 0 written, 1 written but the course could not be flown, 2 bad input or usage, or the\n"
-    "file cannot be written.\n",
+    "The file is written whole or not at all (a temporary file beside it, renamed); a run that fails\n"
+    "removes FILE (and its .bin).\n\n"
+    + std::string(kFlightOptionsHelp) + kInputOptionsHelp + kBudgetHelp +
+    "\nExit status: 0 written, 1 written but the course could not be flown, or out of time or memory\n"
+    "(nothing written), 2 bad input or usage, or the file cannot be written.\n",
     run_export,
 });
 

@@ -1,45 +1,68 @@
+#include "budget.hpp"
 #include "command.hpp"
 #include "course_job.hpp"
 
+#include "slalom/scene/safe_file.hpp"
+
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace slalom::app {
 
 namespace {
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 int run_plan(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
+  flags.insert(input_flags().begin(), input_flags().end());
+  flags.insert(budget_flags().begin(), budget_flags().end());
   flags.insert("--out");
   const Args args(raw, flags);
   const std::string course_path = args.positional_at(0, "COURSE");
+  if (args.positional().size() > 1) throw UsageError{"unexpected argument '" + args.positional()[1] + "'"};
   const std::filesystem::path out_dir = args.required("--out");
-  const scene::FlightOptions options = flight_options(args);
+  scene::FlightOptions options = flight_options(args);
+  const scene::FileLimits limits = file_limits(args);
+  const ResourceBudget budget = budget_from(args);
 
-  const auto course = load_course_or_report(course_path);
+  // report.json first: without it, nothing in DIR claims to be a complete run. A failed run leaves none
+  // of the three, so no earlier run's files pass for its own.
+  const std::vector<std::filesystem::path> outputs{out_dir / "report.json", out_dir / "trajectory.csv",
+                                                   out_dir / "global_path.csv"};
+  for (const auto& stuck : scene::remove_outputs(outputs)) {
+    std::cerr << "slalom plan: cannot remove the earlier " << stuck.string() << "\n";
+    return kExitBadInput;
+  }
+  const BudgetGuard guard(budget, "slalom plan", outputs);
+  options.cancel = guard.cancel();
+
+  const auto course = load_course_or_report(course_path, limits);
   if (!course) return kExitBadInput;
-
   const auto flown = fly_or_report(*course, course_path, options);
   if (!flown) return kExitBadInput;
+  if (guard.expired()) {
+    std::cerr << "slalom plan: " << course_path << ": " << guard.expiry_message() << "; nothing written\n";
+    return kExitOutOfBudget;
+  }
   const scene::CourseFlight& flight = *flown;
 
+  set_phase("writing the outputs");
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
     std::cerr << "slalom plan: cannot create " << out_dir.string() << ": " << ec.message() << "\n";
     return kExitBadInput;
   }
-  write_file(out_dir / "trajectory.csv", scene::trajectory_csv(flight.result));
-  write_file(out_dir / "global_path.csv",
-             flight.initial_global ? planning::global_path_csv(*flight.initial_global) : "i,j,k,dir,x,y,z\n");
-  write_file(out_dir / "report.json", scene::flight_report_json(*course, flight, options));
+  try {
+    scene::StagedOutputs staged;
+    staged.stage(outputs[1], scene::trajectory_csv(flight.result));
+    staged.stage(outputs[2], flight.initial_global ? planning::global_path_csv(*flight.initial_global) : "i,j,k,dir,x,y,z\n");
+    staged.stage(outputs[0], scene::flight_report_json(*course, flight, options));
+    staged.commit();
+  } catch (const scene::FileWriteError& e) {
+    scene::remove_outputs(outputs);
+    std::cerr << "slalom plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
 
   const auto& r = flight.result;
   std::cout << course_path << ": " << planning::runtime::to_string(r.status) << ", " << r.gates_passed.size() << "/"
@@ -54,10 +77,12 @@ const bool registered = register_command({
     "usage: slalom plan COURSE --out DIR [options]\n\n"
     "Plans the global lattice path over the known obstacles, flies it with the aircraft model, senses\n"
     "unknown obstacles and replans around them (local planner, then global replan, then the emergency\n"
-    "plan), and writes DIR/trajectory.csv, DIR/global_path.csv and DIR/report.json (docs/course-format.md).\n\n"
-    + std::string(kFlightOptionsHelp) +
+    "plan), and writes DIR/trajectory.csv, DIR/global_path.csv and DIR/report.json (docs/course-format.md).\n"
+    "Each file is written whole or not at all, report.json last; a run that fails removes the three.\n\n"
+    + std::string(kFlightOptionsHelp) + kInputOptionsHelp + kBudgetHelp +
     "\n"
-    "exit status: 0 all gates passed, 1 not flown (no plan, or the emergency plan took over), 2 bad input.\n",
+    "exit status: 0 all gates passed, 1 not flown (no plan, or the emergency plan took over) or out of time\n"
+    "or memory, 2 bad input.\n",
     run_plan,
 });
 

@@ -1,5 +1,8 @@
 #include "course_job.hpp"
 
+#include "budget.hpp"
+
+#include "slalom/scene/course_files.hpp"
 #include "slalom/scene/course_io.hpp"
 #include "slalom/scene/mesh_import.hpp"
 #include "slalom/scene/octomap_io.hpp"
@@ -13,6 +16,30 @@ const std::set<std::string, std::less<>>& flight_flags() {
   static const std::set<std::string, std::less<>> flags{"--global-heuristic", "--region", "--vertical-policy",
                                                         "--aircraft-model", "--resolution"};
   return flags;
+}
+
+const std::set<std::string, std::less<>>& input_flags() {
+  static const std::set<std::string, std::less<>> flags{"--max-course-mb", "--max-mesh-mb", "--max-map-mb"};
+  return flags;
+}
+
+const char* const kInputOptionsHelp =
+    "input limits (files larger are refused before they are read):\n"
+    "  --max-course-mb N      the course file (default 64)\n"
+    "  --max-mesh-mb N        each mesh file (default 2048)\n"
+    "  --max-map-mb N         the octomap file (default 2048)\n";
+
+scene::FileLimits file_limits(const Args& args) {
+  scene::FileLimits limits;
+  const auto read = [&](std::string_view flag, std::uint64_t& bytes) {
+    const double mb = args.number(flag, static_cast<double>(bytes >> 20));
+    if (!(mb >= 1.0 && mb <= 1e7)) throw UsageError{std::string(flag) + ": expected a number of megabytes from 1 to 10000000"};
+    bytes = static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
+  };
+  read("--max-course-mb", limits.course_bytes);
+  read("--max-mesh-mb", limits.mesh_bytes);
+  read("--max-map-mb", limits.map_bytes);
+  return limits;
 }
 
 const char* const kFlightOptionsHelp =
@@ -45,24 +72,36 @@ scene::FlightOptions flight_options(const Args& args) {
     options.aircraft_model = *m;
   }
   options.environment.resolution = args.number("--resolution", options.environment.resolution);
-  if (options.environment.resolution <= 0) throw UsageError{"--resolution: expected a positive number of metres"};
+  if (!(options.environment.resolution >= 0.01 && options.environment.resolution <= 100))
+    throw UsageError{"--resolution: expected a number of metres from 0.01 to 100"};
   return options;
 }
 
-std::optional<scene::Course> load_course_or_report(const std::string& path) {
-  const scene::CourseLoad load = scene::load_course(path);
+std::optional<scene::Course> load_course_or_report(const std::string& path, const scene::FileLimits& limits) {
+  set_phase("reading the course");
+  const scene::CourseLoad load = scene::load_course(path, limits.course_bytes);
   std::cerr << load.message();
+  if (!load.ok()) return std::nullopt;
+  set_phase("checking the mesh and map files");
+  const auto problems = scene::check_course_files(*load.course, std::filesystem::path(path).parent_path(), limits);
+  for (const scene::Problem& p : problems) std::cerr << scene::format_problem(p, path) << "\n";
+  if (scene::has_errors(problems)) return std::nullopt;
   return load.course;
 }
 
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
                                                  const scene::FlightOptions& options) {
+  const auto cost = scene::check_map_cost(course, {options.environment.resolution, options.global.policy});
+  for (const scene::Problem& p : cost) std::cerr << scene::format_problem(p, course_path) << "\n";
+  if (scene::has_errors(cost)) return std::nullopt;
   try {
-    return scene::fly_course(course, std::filesystem::path(course_path).parent_path(), options);
+    scene::FlightOptions phased = options;
+    phased.on_phase = [](const char* phase) { set_phase(phase); };
+    return scene::fly_course(course, std::filesystem::path(course_path).parent_path(), phased);
   } catch (const scene::MeshImportError& e) {
     std::cerr << course_path << ": " << e.what() << "\n";
   } catch (const scene::OctomapLoadError& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    std::cerr << course_path << ": octomap.file: " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
     std::cerr << course_path << ": " << e.what() << "\n";
   }

@@ -4,6 +4,7 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/course_flight.hpp"
+#include "slalom/scene/safe_file.hpp"
 
 #include <optional>
 #include <set>
@@ -20,10 +21,18 @@ extern const char* const kFlightOptionsHelp;
 
 scene::FlightOptions flight_options(const Args& args);  // UsageError on a bad value
 
-// Prints the loader's problems; nullopt when the course has errors.
-std::optional<scene::Course> load_course_or_report(const std::string& path);
+// --max-course-mb, --max-mesh-mb, --max-map-mb: the size limits of the files a course names.
+const std::set<std::string, std::less<>>& input_flags();
+extern const char* const kInputOptionsHelp;
+scene::FileLimits file_limits(const Args& args);  // UsageError on a bad value
 
-// Flies the course; nullopt (message printed, naming the course file) when a mesh, map or option is bad.
+// Reads and validates the course, then checks the files it names (check_course_files); prints every
+// problem; nullopt when there is an error.
+std::optional<scene::Course> load_course_or_report(const std::string& path, const scene::FileLimits& limits = {});
+
+// Flies the course after checking what it costs at the options' scale (check_map_cost); nullopt
+// (message printed, naming the course file) when a mesh, map or option is bad. Sets the phase
+// (budget.hpp) as it goes.
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
                                                  const scene::FlightOptions& options);
 

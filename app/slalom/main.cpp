@@ -1,8 +1,11 @@
+#include "budget.hpp"
 #include "command.hpp"
 
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 namespace slalom::app {
@@ -31,7 +34,8 @@ void print_help(std::ostream& out) {
          "usage: slalom COMMAND [ARGS...]\n\ncommands:\n";
   for (const auto& c : slalom::app::commands()) out << "  " << c.name << std::string(10 - std::min<std::size_t>(9, c.name.size()), ' ') << c.summary << "\n";
   out << "\n`slalom COMMAND --help` shows the options of a command.\n"
-         "exit status: 0 success, 1 the course could not be flown, 2 bad input or usage.\n";
+         "exit status: 0 success, 1 the course could not be flown (or the run ran out of time or memory),\n"
+         "2 bad input or usage.\n";
 }
 
 }  // namespace
@@ -63,8 +67,16 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "slalom " << it->name << ": " << e.message << "\n\n" << it->usage;
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The memory limit (--memory-limit) or the machine's: the input asked for more than there is.
+    std::cerr << "slalom " << it->name << ": out of memory while " << current_phase()
+              << " (raise --memory-limit, default 8192 MB, or make the course smaller)\n";
+    return kExitOutOfBudget;
+  } catch (const std::length_error&) {
+    std::cerr << "slalom " << it->name << ": out of memory while " << current_phase() << ": a size beyond what can be held\n";
+    return kExitOutOfBudget;
   } catch (const std::exception& e) {
-    std::cerr << "slalom " << it->name << ": internal error: " << e.what() << "\n";
+    std::cerr << "slalom " << it->name << ": internal error while " << current_phase() << ": " << e.what() << "\n";
     return kExitBadInput;
   }
 }

@@ -77,6 +77,10 @@ planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning
 
 CourseFlight fly_course(const Course& course, const std::filesystem::path& course_dir, const FlightOptions& options) {
   CourseFlight flight;
+  const auto phase = [&](const char* name) {
+    if (options.on_phase) options.on_phase(name);
+  };
+  phase("building the map");
   const auto model = make_aircraft_model(options.aircraft_model.value_or(course.aircraft.model), course.aircraft);
   flight.limits = model->limits();
   const planning::PrimitiveTable table = planning::generate_primitives(*model);
@@ -87,7 +91,9 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
   global.set_cancel(options.cancel);
   planning::runtime::LocalSearchPlanner local(table, model->limits());
   planning::runtime::FlightRuntime runtime(*model, global, local, options.runtime);
+  phase("planning the global path");
   runtime.reset(runtime_problem(course, world));
+  phase("flying");
   while (runtime.step() == planning::runtime::FlightStatus::running) {
     if (options.on_step) options.on_step(runtime);
     if (options.cancel != nullptr && options.cancel->load()) break;

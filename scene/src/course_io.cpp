@@ -1,17 +1,19 @@
 #include "slalom/scene/course_io.hpp"
 
+#include "course_fields.hpp"
+#include "slalom/scene/safe_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
-#include <fstream>
-#include <initializer_list>
-#include <sstream>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <span>
+#include <optional>
+#include <type_traits>
+#include <variant>
 
 namespace slalom::scene {
 
@@ -110,16 +112,64 @@ class Reader {
     for (std::size_t i = 0; i < 3; ++i) number_value((*v)[i], field + "[" + std::to_string(i) + "]", out[static_cast<int>(i)]);
   }
 
-  void unknown_fields(const Json& object, const std::string& path, std::initializer_list<std::string_view> known) {
-    for (const auto& [key, value] : object.items()) {
-      if (std::find(known.begin(), known.end(), key) == known.end())
-        problems_.push_back({Problem::Severity::warning, join(path, key), "unknown field, ignored", std::nullopt});
-    }
+  void warning(std::string field, std::string message) {
+    problems_.push_back({Problem::Severity::warning, std::move(field), std::move(message), std::nullopt});
   }
 
  private:
   std::vector<Problem>& problems_;
 };
+
+// Reads every field of `table` from `object` into `out`, then warns about any member neither in the
+// table nor in `extra`.
+template <class T, std::size_t N>
+void read_fields(Reader& r, const Json& object, const std::string& path, const std::array<fields::Field<T>, N>& table,
+                 T& out, std::span<const std::string_view> extra = {}) {
+  for (const fields::Field<T>& f : table) {
+    std::visit(
+        [&](auto member) {
+          using V = std::remove_reference_t<decltype(out.*member)>;
+          if constexpr (std::is_same_v<V, std::string>) r.string(object, path, f.name, out.*member, f.required);
+          else if constexpr (std::is_same_v<V, double>) r.number(object, path, f.name, out.*member, f.required);
+          else if constexpr (std::is_same_v<V, bool>) r.boolean(object, path, f.name, out.*member);
+          else r.vec3(object, path, f.name, out.*member, f.required);
+        },
+        f.member);
+  }
+  for (const auto& [key, value] : object.items()) {
+    const bool known = std::any_of(table.begin(), table.end(), [&](const auto& f) { return f.name == key; }) ||
+                       std::find(extra.begin(), extra.end(), key) != extra.end();
+    if (!known) r.warning(join(path, key), "unknown field, ignored");
+  }
+}
+
+Json vec3_json(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+// The fields of `table` as JSON members of `into`, in table order.
+template <class T, std::size_t N>
+void write_fields(Json& into, const std::array<fields::Field<T>, N>& table, const T& value) {
+  for (const fields::Field<T>& f : table) {
+    std::visit(
+        [&](auto member) {
+          using V = std::remove_cvref_t<decltype(value.*member)>;
+          if constexpr (std::is_same_v<V, Eigen::Vector3d>) into[std::string(f.name)] = vec3_json(value.*member);
+          else into[std::string(f.name)] = value.*member;
+        },
+        f.member);
+  }
+}
+
+template <class T, std::size_t N>
+Json fields_json(const std::array<fields::Field<T>, N>& table, const T& value) {
+  Json j = Json::object();
+  write_fields(j, table, value);
+  return j;
+}
+
+constexpr std::array<std::string_view, 2> kObstacleExtra{"type", "known"};
+// The root's members that are not plain fields of Course.
+constexpr std::array<std::string_view, 9> kRootExtra{"format", "version", "world", "aircraft", "start",
+                                                     "gates", "obstacles", "octomap", "home"};
 
 void read_obstacle(Reader& r, const Json& o, const std::string& f, Obstacle& out) {
   std::string type;
@@ -127,98 +177,149 @@ void read_obstacle(Reader& r, const Json& o, const std::string& f, Obstacle& out
   r.boolean(o, f, "known", out.known);
   if (type == "box") {
     BoxShape box;
-    r.vec3(o, f, "min", box.min, true);
-    r.vec3(o, f, "max", box.max, true);
-    r.unknown_fields(o, f, {"type", "known", "min", "max"});
+    read_fields(r, o, f, fields::kBox, box, kObstacleExtra);
     out.shape = box;
   } else if (type == "sphere") {
     SphereShape sphere;
-    r.vec3(o, f, "center", sphere.center, true);
-    r.number(o, f, "radius", sphere.radius, true);
-    r.unknown_fields(o, f, {"type", "known", "center", "radius"});
+    read_fields(r, o, f, fields::kSphere, sphere, kObstacleExtra);
     out.shape = sphere;
   } else if (type == "mesh") {
     MeshShape mesh;
-    r.string(o, f, "file", mesh.file, true);
-    r.vec3(o, f, "translate", mesh.translate);
-    r.vec3(o, f, "rotate_deg", mesh.rotate_deg);
-    r.number(o, f, "scale", mesh.scale);
-    r.unknown_fields(o, f, {"type", "known", "file", "translate", "rotate_deg", "scale"});
+    read_fields(r, o, f, fields::kMesh, mesh, kObstacleExtra);
     out.shape = mesh;
   } else if (o.contains("type") && o["type"].is_string()) {
     r.error(f + ".type", "\"" + type + "\" is not an obstacle type (\"box\", \"sphere\" or \"mesh\")");
   }
 }
 
-void read_course(Reader& r, const Json& root, Course& c) {
-  r.string(root, "", "name", c.name);
-
-  if (const Json* w = r.object(root, "", "world", true)) {
-    r.vec3(*w, "world", "min", c.world.min, true);
-    r.vec3(*w, "world", "max", c.world.max, true);
-    r.unknown_fields(*w, "world", {"min", "max"});
+// Each element of the array `key` that is an object, read by `read_one(field, element)`.
+template <class ReadOne>
+void read_array(Reader& r, const Json& root, std::string_view key, ReadOne read_one) {
+  const Json* items = r.array(root, "", key);
+  if (!items) return;
+  for (std::size_t i = 0; i < items->size(); ++i) {
+    const std::string f = std::string(key) + "[" + std::to_string(i) + "]";
+    if (r.expect((*items)[i], f, Json::value_t::object, "an object")) read_one(f, (*items)[i], i);
   }
-  if (const Json* a = r.object(root, "", "aircraft", false)) {
-    AircraftSpec& s = c.aircraft;
-    r.string(*a, "aircraft", "model", s.model);
-    r.number(*a, "aircraft", "speed", s.speed);
-    r.number(*a, "aircraft", "min_turn_radius", s.min_turn_radius);
-    r.number(*a, "aircraft", "min_vertical_turn_radius", s.min_vertical_turn_radius);
-    r.number(*a, "aircraft", "max_climb_deg", s.max_climb_deg);
-    r.number(*a, "aircraft", "sensor_range", s.sensor_range);
-    r.unknown_fields(*a, "aircraft", {"model", "speed", "min_turn_radius", "min_vertical_turn_radius", "max_climb_deg", "sensor_range"});
-  }
-  if (const Json* s = r.object(root, "", "start", true)) {
-    r.vec3(*s, "start", "position", c.start.position, true);
-    r.number(*s, "start", "yaw_deg", c.start.yaw_deg);
-    r.number(*s, "start", "pitch_deg", c.start.pitch_deg);
-    r.unknown_fields(*s, "start", {"position", "yaw_deg", "pitch_deg"});
-  }
-  if (!root.contains("gates")) r.error("gates", "missing (required)");
-  if (const Json* gates = r.array(root, "", "gates")) {
-    for (std::size_t i = 0; i < gates->size(); ++i) {
-      const std::string f = "gates[" + std::to_string(i) + "]";
-      const Json& g = (*gates)[i];
-      if (!r.expect(g, f, Json::value_t::object, "an object")) continue;
-      Gate gate;
-      gate.id = "G" + std::to_string(i + 1);
-      r.string(g, f, "id", gate.id);
-      r.vec3(g, f, "position", gate.position, true);
-      r.number(g, f, "yaw_deg", gate.yaw_deg);
-      r.number(g, f, "pitch_deg", gate.pitch_deg);
-      r.number(g, f, "radius", gate.radius);
-      r.unknown_fields(g, f, {"id", "position", "yaw_deg", "pitch_deg", "radius"});
-      c.gates.push_back(std::move(gate));
-    }
-  }
-  r.number(root, "", "align_tolerance_deg", c.align_tolerance_deg);
-  if (const Json* obstacles = r.array(root, "", "obstacles")) {
-    for (std::size_t i = 0; i < obstacles->size(); ++i) {
-      const std::string f = "obstacles[" + std::to_string(i) + "]";
-      const Json& o = (*obstacles)[i];
-      if (!r.expect(o, f, Json::value_t::object, "an object")) continue;
-      Obstacle obstacle;
-      read_obstacle(r, o, f, obstacle);
-      c.obstacles.push_back(std::move(obstacle));
-    }
-  }
-  if (const Json* m = r.object(root, "", "octomap", false)) {
-    OctomapRef ref;
-    r.string(*m, "octomap", "file", ref.file, true);
-    r.unknown_fields(*m, "octomap", {"file"});
-    c.octomap = ref;
-  }
-  if (const Json* h = r.object(root, "", "home", false)) {
-    GeoHome home;
-    r.number(*h, "home", "lat", home.lat, true);
-    r.number(*h, "home", "lon", home.lon, true);
-    r.number(*h, "home", "alt", home.alt);
-    r.unknown_fields(*h, "home", {"lat", "lon", "alt"});
-    c.home = home;
-  }
-  r.unknown_fields(root, "", {"format", "version", "name", "world", "aircraft", "start", "gates",
-                              "align_tolerance_deg", "obstacles", "octomap", "home"});
 }
+
+void read_course(Reader& r, const Json& root, Course& c) {
+  if (const Json* w = r.object(root, "", "world", true)) read_fields(r, *w, "world", fields::kWorld, c.world);
+  if (const Json* a = r.object(root, "", "aircraft", false)) read_fields(r, *a, "aircraft", fields::kAircraft, c.aircraft);
+  if (const Json* s = r.object(root, "", "start", true)) read_fields(r, *s, "start", fields::kStart, c.start);
+  if (!root.contains("gates")) r.error("gates", "missing (required)");
+  read_array(r, root, "gates", [&](const std::string& f, const Json& g, std::size_t i) {
+    Gate gate;
+    gate.id = "G" + std::to_string(i + 1);
+    read_fields(r, g, f, fields::kGate, gate);
+    c.gates.push_back(std::move(gate));
+  });
+  read_array(r, root, "obstacles", [&](const std::string& f, const Json& o, std::size_t) {
+    Obstacle obstacle;
+    read_obstacle(r, o, f, obstacle);
+    c.obstacles.push_back(std::move(obstacle));
+  });
+  if (const Json* m = r.object(root, "", "octomap", false)) read_fields(r, *m, "octomap", fields::kOctomap, c.octomap.emplace());
+  if (const Json* h = r.object(root, "", "home", false)) read_fields(r, *h, "home", fields::kHome, c.home.emplace());
+  read_fields(r, root, "", fields::kCourse, c, kRootExtra);  // last: the root's unknown fields after the rest
+}
+
+// What nlohmann's parser would choke on, found before it runs: nesting deep enough to overflow the stack
+// of its recursive copies, so many values that the tree alone takes gigabytes, and numbers beyond a
+// double (which it reports without a position). One pass over the text, tracking the field path.
+class JsonGuard {
+ public:
+  static constexpr std::size_t kMaxDepth = 256;
+  static constexpr std::size_t kMaxValues = 4'000'000;
+
+  // The first problem, as (byte offset, field, message); nullopt when the text may be parsed.
+  struct Finding {
+    std::size_t byte;
+    std::string field;
+    std::string message;
+  };
+  std::optional<Finding> scan(std::string_view text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const char ch = text[i];
+      switch (ch) {
+        case '"': {
+          const std::size_t begin = i + 1;
+          for (++i; i < text.size() && text[i] != '"'; ++i)
+            if (text[i] == '\\') ++i;
+          if (!frames_.empty() && frames_.back().object && frames_.back().expect_key) {
+            frames_.back().key.assign(text.substr(begin, std::min(i, text.size()) - begin));
+            frames_.back().expect_key = false;
+          } else if (auto f = value(i)) {
+            return f;
+          }
+          break;
+        }
+        case '{':
+        case '[':
+          if (auto f = value(i)) return f;
+          frames_.push_back({ch == '{', ch == '{', {}, 0});
+          if (frames_.size() > kMaxDepth) {
+            // The field holding the deep value: the path through its first frames, without the run of
+            // indices into the nesting itself.
+            std::string field = path(16);
+            while (field.ends_with(']')) field.erase(field.rfind('['));
+            return Finding{i + 1, field, "nested deeper than " + std::to_string(kMaxDepth) + " levels"};
+          }
+          break;
+        case '}':
+        case ']':
+          if (!frames_.empty()) frames_.pop_back();
+          break;
+        case ',':
+          if (!frames_.empty()) {
+            if (frames_.back().object) frames_.back().expect_key = true;
+            else ++frames_.back().index;
+          }
+          break;
+        default:
+          if (ch == '-' || (ch >= '0' && ch <= '9')) {
+            std::size_t end = i;
+            while (end < text.size() && std::strchr("+-.eE0123456789", text[end]) != nullptr && text[end] != '\0') ++end;
+            if (auto f = value(i)) return f;
+            const std::string number(text.substr(i, end - i));
+            if (!std::isfinite(std::strtod(number.c_str(), nullptr)))
+              return Finding{end, path(), number + " is too large for a number (beyond 1.8e308)"};
+            i = end - 1;
+          } else if (ch == 't' || ch == 'f' || ch == 'n') {
+            if (auto f = value(i)) return f;
+            while (i + 1 < text.size() && text[i + 1] >= 'a' && text[i + 1] <= 'z') ++i;
+          }
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    bool expect_key;
+    std::string key;
+    std::size_t index;
+  };
+
+  std::optional<Finding> value(std::size_t at) {
+    if (++values_ > kMaxValues)
+      return Finding{at + 1, path(), "more than " + std::to_string(kMaxValues) + " values: not a course this program can hold"};
+    return std::nullopt;
+  }
+
+  std::string path(std::size_t max_frames = kMaxDepth + 1) const {
+    std::string out;
+    for (const Frame& f : std::span(frames_).first(std::min(max_frames, frames_.size()))) {
+      if (f.object) out = f.key.empty() ? out : join(out, f.key);
+      else out += "[" + std::to_string(f.index) + "]";
+    }
+    return out;
+  }
+
+  std::vector<Frame> frames_;
+  std::size_t values_ = 0;
+};
 
 // Line and column (1-based) of the byte at which the parser stopped.
 std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t byte) {
@@ -234,42 +335,32 @@ std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size
   return {line, end - line_start + 1};
 }
 
-Json vec3_json(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
 Json course_json(const Course& c) {
   Json root;
   root["format"] = kFormat;
   root["version"] = kVersion;
-  root["name"] = c.name;
-  root["world"] = {{"min", vec3_json(c.world.min)}, {"max", vec3_json(c.world.max)}};
-  root["aircraft"] = {{"model", c.aircraft.model},
-                      {"speed", c.aircraft.speed},
-                      {"min_turn_radius", c.aircraft.min_turn_radius},
-                      {"min_vertical_turn_radius", c.aircraft.min_vertical_turn_radius},
-                      {"max_climb_deg", c.aircraft.max_climb_deg},
-                      {"sensor_range", c.aircraft.sensor_range}};
-  root["start"] = {{"position", vec3_json(c.start.position)}, {"yaw_deg", c.start.yaw_deg}, {"pitch_deg", c.start.pitch_deg}};
+  write_fields(root, fields::kCourse, c);
+  root["world"] = fields_json(fields::kWorld, c.world);
+  root["aircraft"] = fields_json(fields::kAircraft, c.aircraft);
+  root["start"] = fields_json(fields::kStart, c.start);
   root["gates"] = Json::array();
-  for (const Gate& g : c.gates)
-    root["gates"].push_back({{"id", g.id}, {"position", vec3_json(g.position)}, {"yaw_deg", g.yaw_deg},
-                             {"pitch_deg", g.pitch_deg}, {"radius", g.radius}});
-  root["align_tolerance_deg"] = c.align_tolerance_deg;
+  for (const Gate& g : c.gates) root["gates"].push_back(fields_json(fields::kGate, g));
   root["obstacles"] = Json::array();
   for (const Obstacle& o : c.obstacles) {
-    Json j;
-    if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
-      j = {{"type", "box"}, {"min", vec3_json(box->min)}, {"max", vec3_json(box->max)}};
-    } else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) {
-      j = {{"type", "sphere"}, {"center", vec3_json(sphere->center)}, {"radius", sphere->radius}};
-    } else if (const auto* mesh = std::get_if<MeshShape>(&o.shape)) {
-      j = {{"type", "mesh"}, {"file", mesh->file}, {"translate", vec3_json(mesh->translate)},
-           {"rotate_deg", vec3_json(mesh->rotate_deg)}, {"scale", mesh->scale}};
-    }
+    Json j = Json::object();
+    std::visit(
+        [&](const auto& shape) {
+          using S = std::decay_t<decltype(shape)>;
+          if constexpr (std::is_same_v<S, BoxShape>) j["type"] = "box", write_fields(j, fields::kBox, shape);
+          else if constexpr (std::is_same_v<S, SphereShape>) j["type"] = "sphere", write_fields(j, fields::kSphere, shape);
+          else j["type"] = "mesh", write_fields(j, fields::kMesh, shape);
+        },
+        o.shape);
     j["known"] = o.known;
     root["obstacles"].push_back(std::move(j));
   }
-  if (c.octomap) root["octomap"] = {{"file", c.octomap->file}};
-  if (c.home) root["home"] = {{"lat", c.home->lat}, {"lon", c.home->lon}, {"alt", c.home->alt}};
+  if (c.octomap) root["octomap"] = fields_json(fields::kOctomap, *c.octomap);
+  if (c.home) root["home"] = fields_json(fields::kHome, *c.home);
   return root;
 }
 
@@ -326,10 +417,6 @@ void write_pretty(std::string& out, const Json& v, int indent) {
   out += std::string(static_cast<std::size_t>(indent), ' ') + (is_object ? "}" : "]");
 }
 
-[[noreturn]] void save_failed(const std::filesystem::path& path, const std::string& what) {
-  throw CourseSaveError(path.string() + ": cannot save: " + what + ": " + std::strerror(errno));
-}
-
 }  // namespace
 
 std::string CourseLoad::message() const {
@@ -343,6 +430,13 @@ CourseLoad parse_course(std::string_view json_text, std::string source) {
   load.source = std::move(source);
   Reader r(load.problems);
 
+  if (const auto finding = JsonGuard().scan(json_text)) {
+    const auto [line, column] = line_column(json_text, finding->byte);
+    load.problems.push_back({Problem::Severity::error, finding->field,
+                             "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + finding->message,
+                             std::nullopt});
+    return load;
+  }
   Json root;
   try {
     root = Json::parse(json_text);
@@ -377,17 +471,20 @@ CourseLoad parse_course(std::string_view json_text, std::string source) {
   return load;
 }
 
-CourseLoad load_course(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+CourseLoad load_course(const std::filesystem::path& path, std::uint64_t max_bytes) {
+  std::string text;
+  try {
+    text = read_input_file(path, max_bytes, "course");
+  } catch (const FileReadError& e) {
     CourseLoad load;
     load.source = path.string();
-    load.problems.push_back({Problem::Severity::error, "", std::string("cannot open: ") + std::strerror(errno), std::nullopt});
+    // The message starts "course '<file>': "; the source already names the file.
+    std::string why = e.what();
+    why = why.substr(std::min(why.size(), why.find("': ") + 3));
+    load.problems.push_back({Problem::Severity::error, "", why, std::nullopt});
     return load;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_course(text.str(), path.string());
+  return parse_course(text, path.string());
 }
 
 std::string serialize_course(const Course& course) {
@@ -397,42 +494,10 @@ std::string serialize_course(const Course& course) {
 }
 
 void save_course(const Course& course, const std::filesystem::path& path) {
-  const std::string text = serialize_course(course);
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) save_failed(path, "cannot create a temporary file in " + folder.string());
-  const auto fail = [&](const std::string& what) {
-    const int saved = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    errno = saved;
-    save_failed(path, what);
-  };
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fchmod(fd, 0644) != 0) fail("chmod failed");
-  if (::fsync(fd) != 0) fail("fsync failed");
-  if (::close(fd) != 0) {
-    ::unlink(temp.c_str());
-    save_failed(path, "close failed");
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int saved = errno;
-    ::unlink(temp.c_str());
-    errno = saved;
-    save_failed(path, "rename failed");
-  }
-  // Make the rename itself durable.
-  if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
+  try {
+    write_file_atomically(path, serialize_course(course));
+  } catch (const FileWriteError& e) {
+    throw CourseSaveError(e.what());
   }
 }
 

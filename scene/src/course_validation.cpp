@@ -1,11 +1,19 @@
 #include "slalom/scene/course_validation.hpp"
 
+#include "course_fields.hpp"
 #include "slalom/scene/shape_geometry.hpp"
+
+#include "slalom/planning/aircraft_limits.hpp"
+#include "slalom/planning/lattice_geometry.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <numbers>
+#include <type_traits>
+#include <variant>
 
 namespace slalom::scene {
 
@@ -24,12 +32,55 @@ class Checker {
     out_.push_back({Problem::Severity::warning, std::move(field), std::move(message), item});
   }
 
-  // Written as !(v > 0) so that NaN fails too.
-  void positive(const std::string& field, double v, std::optional<ItemRef> item = std::nullopt) {
-    if (!(v > 0.0)) error(field, format_number(v) + " must be greater than 0", item);
+  // Written so that NaN fails too.
+  void in_limit(const std::string& field, double v, const fields::Limit& limit, std::optional<ItemRef> item) {
+    const bool above_min = limit.min_exclusive ? v > limit.min : v >= limit.min;
+    if (above_min && v <= limit.max) return;
+    const std::string lo = format_number(limit.min), hi = format_number(limit.max);
+    std::string why;
+    if (limit.max < fields::kMaxCoordinate)
+      why = limit.min_exclusive ? "must be greater than " + lo + " and at most " + hi : "must be between " + lo + " and " + hi;
+    else if (above_min)
+      why = "must be at most " + hi;
+    else
+      why = limit.min_exclusive ? "must be greater than " + lo : limit.min == 0.0 ? "must not be negative" : "must be at least " + lo;
+    error(field, format_number(v) + " " + why, item);
   }
-  void non_negative(const std::string& field, double v) {
-    if (!(v >= 0.0)) error(field, format_number(v) + " must not be negative");
+
+  // Names, ids and file names: short, and free of control characters (NUL, newlines) that no export
+  // format can carry.
+  void text(const std::string& field, const std::string& s, std::optional<ItemRef> item) {
+    if (s.size() > fields::kMaxTextBytes) {
+      error(field, "is " + std::to_string(s.size()) + " bytes long, more than " + std::to_string(fields::kMaxTextBytes), item);
+      return;
+    }
+    for (const char ch : s) {
+      const auto u = static_cast<unsigned char>(ch);
+      if (u < 0x20 || u == 0x7f) {
+        char code[8];
+        std::snprintf(code, sizeof code, "U+%04X", u);
+        error(field, std::string("contains the control character ") + code, item);
+        return;
+      }
+    }
+  }
+
+  // The static limits of every field in `table` (course_fields.hpp).
+  template <class T, std::size_t N>
+  void limits(const std::string& path, const std::array<fields::Field<T>, N>& table, const T& value,
+              std::optional<ItemRef> item = std::nullopt) {
+    for (const fields::Field<T>& f : table) {
+      const std::string field = path.empty() ? std::string(f.name) : path + "." + std::string(f.name);
+      std::visit(
+          [&](auto member) {
+            using V = std::remove_cvref_t<decltype(value.*member)>;
+            if constexpr (std::is_same_v<V, double>) in_limit(field, value.*member, f.limit, item);
+            else if constexpr (std::is_same_v<V, std::string>) text(field, value.*member, item);
+            else if constexpr (std::is_same_v<V, Eigen::Vector3d>)
+              for (int i = 0; i < 3; ++i) in_limit(field + "[" + std::to_string(i) + "]", (value.*member)[i], f.limit, item);
+          },
+          f.member);
+    }
   }
 
   void min_below_max(const std::string& prefix, const Eigen::Vector3d& min, const Eigen::Vector3d& max,
@@ -91,25 +142,148 @@ void check_point(Checker& check, const Course& course, const std::string& field,
 
 }  // namespace
 
+namespace {
+
+// What the map and the lattice can hold (estimate_map_cost). The map is a dense bit grid (voxel_grid.hpp)
+// of at most Environment's 4e9 cells; every obstacle cell is also kept in a list and the octree, about
+// 100 bytes and a microsecond each; the lattice keeps 8 bytes per cell and indexes each axis in 16 bits.
+constexpr double kMaxWorldVoxels = 4e9;
+constexpr double kMaxObstacleVoxels = 2e7;
+constexpr double kMaxLatticeCells = 2e7;
+constexpr double kMaxLatticeAxisCells = 65535;
+
+// Cells of a box clipped to the world, at resolution r; 0 when they do not meet.
+double clipped_cells(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const WorldBounds& world, double r) {
+  double cells = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double a = std::max(lo[i], world.min[i]), b = std::min(hi[i], world.max[i]);
+    if (!(b >= a)) return 0.0;
+    cells *= std::floor(b / r) - std::floor(a / r) + 1.0;
+  }
+  return cells;
+}
+
+std::string cells_text(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, n < 1e7 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
+}  // namespace
+
+MapCost estimate_map_cost(const Course& c, const PlanScale& scale) {
+  MapCost cost;
+  const double r = scale.resolution;
+  cost.world_voxels = clipped_cells(c.world.min, c.world.max, c.world, r);
+  cost.obstacle_voxels.reserve(c.obstacles.size());
+  for (const Obstacle& o : c.obstacles) {
+    double cells = 0.0;
+    if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
+      cells = clipped_cells(box->min, box->max, c.world, r);
+    } else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) {
+      const Eigen::Vector3d half = Eigen::Vector3d::Constant(sphere->radius);
+      cells = clipped_cells(sphere->center - half, sphere->center + half, c.world, r);
+    }
+    cost.obstacle_voxels.push_back(cells);
+  }
+  const planning::AircraftLimits limits{.speed = c.aircraft.speed,
+                                        .min_turn_radius = c.aircraft.min_turn_radius,
+                                        .min_vertical_turn_radius = c.aircraft.min_vertical_turn_radius,
+                                        .max_climb = c.aircraft.max_climb_deg * std::numbers::pi / 180.0};
+  cost.lattice_cell = planning::lattice_cell_size(limits, scale.policy);
+  cost.lattice_counts = ((c.world.max - c.world.min).array() / cost.lattice_cell.array()).floor().max(1.0);
+  return cost;
+}
+
+std::vector<Problem> check_map_cost(const Course& c, const PlanScale& scale) {
+  std::vector<Problem> problems;
+  Checker check(problems);
+  const MapCost cost = estimate_map_cost(c, scale);
+  const std::string at = " at the map resolution of " + format_number(scale.resolution) + " m";
+  if (!(cost.world_voxels <= kMaxWorldVoxels))
+    check.error("world.max", "the world is " + cells_text(cost.world_voxels) + " voxels" + at + ", more than the " +
+                                 cells_text(kMaxWorldVoxels) + " the map can hold");
+  double total = 0.0;
+  for (std::size_t i = 0; i < cost.obstacle_voxels.size(); ++i) {
+    total += cost.obstacle_voxels[i];
+    if (!(total <= kMaxObstacleVoxels)) {
+      check.error("obstacles[" + std::to_string(i) + "]",
+                  "covers " + cells_text(cost.obstacle_voxels[i]) + " voxels" + at + ": the obstacles together may cover at most " +
+                      cells_text(kMaxObstacleVoxels) + " (" + cells_text(total) + " so far)",
+                  ItemRef{ItemRef::Kind::obstacle, static_cast<int>(i)});
+      break;
+    }
+  }
+  const Eigen::Vector3d& n = cost.lattice_counts;
+  const double lattice = n.prod();
+  if (!(lattice <= kMaxLatticeCells) || !(n.maxCoeff() <= kMaxLatticeAxisCells)) {
+    // Horizontal cells follow the turn radius, vertical ones the climb angle (or the vertical radius).
+    const bool horizontal = !(std::max(n.x(), n.y()) <= kMaxLatticeAxisCells) || n.x() * n.y() > n.z() * n.z();
+    const std::string field = horizontal ? "aircraft.min_turn_radius"
+                              : scale.policy == planning::VerticalPolicy::looping ? "aircraft.min_vertical_turn_radius"
+                                                                                   : "aircraft.max_climb_deg";
+    check.error(field, "the planner's lattice would be " + cells_text(n.x()) + " x " + cells_text(n.y()) + " x " +
+                           cells_text(n.z()) + " cells of " + format_number(cost.lattice_cell.x()) + " x " +
+                           format_number(cost.lattice_cell.y()) + " x " + format_number(cost.lattice_cell.z()) +
+                           " m, more than the " + cells_text(kMaxLatticeCells) + " (and " +
+                           cells_text(kMaxLatticeAxisCells) + " per axis) it can search");
+  }
+  return problems;
+}
+
 std::vector<Problem> validate(const Course& c) {
   std::vector<Problem> problems;
   Checker check(problems);
 
+  // Static limits first: the checks below compare fields with each other and assume sane magnitudes.
+  check.limits("", fields::kCourse, c);
+  check.limits("world", fields::kWorld, c.world);
+  check.limits("aircraft", fields::kAircraft, c.aircraft);
+  const ItemRef start_ref{ItemRef::Kind::start, 0};
+  check.limits("start", fields::kStart, c.start, start_ref);
+  for (std::size_t i = 0; i < c.gates.size(); ++i)
+    check.limits("gates[" + std::to_string(i) + "]", fields::kGate, c.gates[i], ItemRef{ItemRef::Kind::gate, static_cast<int>(i)});
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const std::string f = "obstacles[" + std::to_string(i) + "]";
+    const ItemRef ref{ItemRef::Kind::obstacle, static_cast<int>(i)};
+    std::visit(
+        [&](const auto& shape) {
+          using S = std::decay_t<decltype(shape)>;
+          if constexpr (std::is_same_v<S, BoxShape>) check.limits(f, fields::kBox, shape, ref);
+          else if constexpr (std::is_same_v<S, SphereShape>) check.limits(f, fields::kSphere, shape, ref);
+          else check.limits(f, fields::kMesh, shape, ref);
+        },
+        c.obstacles[i].shape);
+  }
+  if (c.octomap) check.limits("octomap", fields::kOctomap, *c.octomap);
+  if (c.home) check.limits("home", fields::kHome, *c.home);
+  if (c.gates.size() > fields::kMaxGates)
+    check.error("gates", std::to_string(c.gates.size()) + " gates, more than the " + std::to_string(fields::kMaxGates) + " a course may have");
+  if (c.obstacles.size() > fields::kMaxObstacles)
+    check.error("obstacles", std::to_string(c.obstacles.size()) + " obstacles, more than the " +
+                                 std::to_string(fields::kMaxObstacles) + " a course may have");
+  const bool sane = !has_errors(problems);
+
   check.min_below_max("world", c.world.min, c.world.max, std::nullopt);
+  const Eigen::Vector3d extent = c.world.max - c.world.min;
 
   const AircraftSpec& a = c.aircraft;
   if (a.model != "point-mass" && a.model != "f16")
     check.error("aircraft.model", "\"" + a.model + "\" is not a known model (\"point-mass\" or \"f16\")");
-  check.positive("aircraft.speed", a.speed);
-  check.positive("aircraft.min_turn_radius", a.min_turn_radius);
-  check.positive("aircraft.min_vertical_turn_radius", a.min_vertical_turn_radius);
-  if (!(a.max_climb_deg > 0.0 && a.max_climb_deg < 90.0))
-    check.error("aircraft.max_climb_deg", format_number(a.max_climb_deg) + " must be between 0 and 90 (exclusive)");
-  check.non_negative("aircraft.sensor_range", a.sensor_range);
-  if (!(c.align_tolerance_deg > 0.0 && c.align_tolerance_deg <= 90.0))
-    check.error("align_tolerance_deg", format_number(c.align_tolerance_deg) + " must be greater than 0 and at most 90");
+  // A full turning circle must fit in the world, or the lattice has no room to turn.
+  const double half_width = 0.5 * std::min(extent.x(), extent.y());
+  if (sane && a.min_turn_radius > half_width)
+    check.error("aircraft.min_turn_radius", format_number(a.min_turn_radius) + " m is more than half the world's width (" +
+                                                format_number(half_width) + " m): no turn fits");
+  if (sane && a.min_vertical_turn_radius > 0.5 * extent.z())
+    check.error("aircraft.min_vertical_turn_radius", format_number(a.min_vertical_turn_radius) +
+                                                         " m is more than half the world's height (" +
+                                                         format_number(0.5 * extent.z()) + " m): no pull-up fits");
+  const double diagonal = extent.norm();
+  if (sane && a.sensor_range > diagonal)
+    check.error("aircraft.sensor_range", format_number(a.sensor_range) + " m is more than the world's diagonal (" +
+                                             format_number(diagonal) + " m)");
 
-  const ItemRef start_ref{ItemRef::Kind::start, 0};
   check_point(check, c, "start.position", c.start.position, "start", start_ref);
   if (!(std::abs(c.start.pitch_deg) <= a.max_climb_deg))
     check.error("start.pitch_deg", format_number(c.start.pitch_deg) + " is steeper than aircraft.max_climb_deg " +
@@ -125,11 +299,8 @@ std::vector<Problem> validate(const Course& c) {
     if (g.id.empty()) check.error(f + ".id", "a gate needs a non-empty id", ref);
     else if (const auto [it, fresh] = first_with_id.emplace(g.id, i); !fresh)
       check.error(f + ".id", "\"" + g.id + "\" is already the id of gates[" + std::to_string(it->second) + "]", ref);
-    check.positive(f + ".radius", g.radius, ref);
     check_point(check, c, f + ".position", g.position, "gate", ref);
-    if (!(std::abs(g.pitch_deg) <= 90.0))
-      check.error(f + ".pitch_deg", format_number(g.pitch_deg) + " must be between -90 and 90", ref);
-    else if (std::abs(g.pitch_deg) > a.max_climb_deg + c.align_tolerance_deg)
+    if (std::abs(g.pitch_deg) > a.max_climb_deg + c.align_tolerance_deg)
       check.warning(f + ".pitch_deg", format_number(g.pitch_deg) + " is steeper than max_climb_deg " +
                                           format_number(a.max_climb_deg) + " plus align_tolerance_deg " +
                                           format_number(c.align_tolerance_deg) + ": the gate cannot be passed aligned",
@@ -140,21 +311,16 @@ std::vector<Problem> validate(const Course& c) {
     const std::string f = "obstacles[" + std::to_string(i) + "]";
     const ItemRef ref{ItemRef::Kind::obstacle, static_cast<int>(i)};
     const ObstacleShape& shape = c.obstacles[i].shape;
-    if (const auto* box = std::get_if<BoxShape>(&shape)) {
-      check.min_below_max(f, box->min, box->max, ref);
-    } else if (const auto* sphere = std::get_if<SphereShape>(&shape)) {
-      check.positive(f + ".radius", sphere->radius, ref);
-    } else if (const auto* mesh = std::get_if<MeshShape>(&shape)) {
-      if (mesh->file.empty()) check.error(f + ".file", "a mesh needs a file", ref);
-      check.positive(f + ".scale", mesh->scale, ref);
-    }
+    if (const auto* box = std::get_if<BoxShape>(&shape)) check.min_below_max(f, box->min, box->max, ref);
+    else if (const auto* mesh = std::get_if<MeshShape>(&shape); mesh && mesh->file.empty())
+      check.error(f + ".file", "a mesh needs a file", ref);
   }
 
   if (c.octomap && c.octomap->file.empty()) check.error("octomap.file", "the octomap entry needs a file");
-  if (c.home) {
-    if (!(std::abs(c.home->lat) <= 90.0)) check.error("home.lat", format_number(c.home->lat) + " must be between -90 and 90");
-    if (!(std::abs(c.home->lon) <= 180.0)) check.error("home.lon", format_number(c.home->lon) + " must be between -180 and 180");
-    if (!std::isfinite(c.home->alt)) check.error("home.alt", "must be a finite number");
+  // The size estimate means something only for a course whose numbers are each in range.
+  if (!has_errors(problems)) {
+    const std::vector<Problem> cost = check_map_cost(c);
+    problems.insert(problems.end(), cost.begin(), cost.end());
   }
   return problems;
 }

@@ -1,6 +1,7 @@
 #include "gltf_export.hpp"
 
 #include "slalom/scene/mission_export.hpp"
+#include "slalom/scene/safe_file.hpp"
 
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
@@ -201,10 +202,27 @@ void write_gltf(const Course& course, std::span<const planning::AircraftState> f
   scene->mRootNode->addChildren(static_cast<unsigned>(meshes.size()), children);
   delete[] children;
 
+  // assimp writes the files itself: into a temporary folder beside `out`, then renamed into place, the
+  // buffer before the .gltf that names it.
+  const bool binary = out.extension() == ".glb";
+  const std::filesystem::path folder = make_temporary_folder_beside(out);
+  struct RemoveFolder {
+    std::filesystem::path path;
+    ~RemoveFolder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } remove_folder{folder};
   Assimp::Exporter exporter;
-  const char* format_id = out.extension() == ".glb" ? "glb2" : "gltf2";
-  if (exporter.Export(scene.get(), format_id, out.string()) != aiReturn_SUCCESS)
+  if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", (folder / out.filename()).string()) != aiReturn_SUCCESS)
     throw MissionExportError(out.string() + ": cannot write glTF: " + exporter.GetErrorString());
+  StagedOutputs staged;
+  if (!binary) {
+    const std::filesystem::path buffer = std::filesystem::path(out).replace_extension(".bin").filename();
+    staged.adopt(folder / buffer, out.parent_path() / buffer);
+  }
+  staged.adopt(folder / out.filename(), out);
+  staged.commit();
 }
 
 }  // namespace slalom::scene

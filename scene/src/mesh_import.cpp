@@ -1,5 +1,8 @@
 #include "slalom/scene/mesh_import.hpp"
 
+#include "slalom/scene/course_validation.hpp"
+#include "slalom/scene/safe_file.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -21,7 +24,7 @@ constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVerti
                             aiProcess_SortByPType;
 
 TriangleMesh collect(const aiScene* scene, const Assimp::Importer& importer, const std::string& name) {
-  if (scene == nullptr) throw MeshImportError("mesh '" + name + "': " + importer.GetErrorString());
+  if (scene == nullptr) throw MeshImportError("mesh '" + name + "': malformed: " + importer.GetErrorString());
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* in = scene->mMeshes[m];
@@ -43,7 +46,7 @@ TriangleMesh collect(const aiScene* scene, const Assimp::Importer& importer, con
       if (valid) mesh.triangles.push_back(t);
     }
   }
-  if (mesh.triangles.empty()) throw MeshImportError("mesh '" + name + "': contains no triangles");
+  if (mesh.triangles.empty()) throw MeshImportError("mesh '" + name + "': malformed: contains no triangles");
   return mesh;
 }
 
@@ -76,11 +79,13 @@ Assimp::Importer& configured(Assimp::Importer& importer) {
 
 }  // namespace
 
-TriangleMesh load_mesh(const std::filesystem::path& file) {
+TriangleMesh load_mesh(const std::filesystem::path& file, std::uint64_t max_bytes) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw MeshImportError("mesh '" + name + "': file not found");
+  try {
+    check_input_file(file, max_bytes, "mesh");
+  } catch (const FileReadError& e) {
+    throw MeshImportError(e.what());
+  }
   std::string head(kHeadBytes, '\0');
   std::ifstream in(file, std::ios::binary);
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -113,6 +118,21 @@ TriangleMesh placed(const TriangleMesh& mesh, const MeshShape& shape) {
   out.vertices.reserve(mesh.vertices.size());
   for (const Eigen::Vector3d& v : mesh.vertices) out.vertices.push_back(r * v + shape.translate);
   return out;
+}
+
+std::optional<std::string> placement_problem(const TriangleMesh& placed_mesh, const WorldBounds& world) {
+  if (placed_mesh.vertices.empty()) return std::nullopt;
+  Eigen::Vector3d lo = placed_mesh.vertices.front(), hi = lo;
+  for (const Eigen::Vector3d& v : placed_mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const Eigen::Vector3d size = hi - lo, room = world.max - world.min;
+  for (int i = 0; i < 3; ++i)
+    if (!(size[i] <= room[i]))
+      return "the placed mesh is " + format_number(size[i]) + " m along " + "xyz"[i] + ", more than the world's " +
+             format_number(room[i]) + " m: check scale";
+  return std::nullopt;
 }
 
 }  // namespace slalom::scene

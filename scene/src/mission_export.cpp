@@ -3,16 +3,14 @@
 #include "gltf_export.hpp"
 #include "slalom/scene/course_validation.hpp"
 #include "slalom/scene/geo.hpp"
+#include "slalom/scene/safe_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <numbers>
 
 namespace slalom::scene {
@@ -136,16 +134,35 @@ std::string wpl(const Course& course, const std::vector<MissionWaypoint>& waypoi
   return out;
 }
 
+// XML text: the five markup characters escaped; characters XML 1.0 forbids (controls other than tab,
+// newline, return) and bytes that are not UTF-8 replaced by U+FFFD, so any course name gives valid XML.
 std::string xml_escape(std::string_view s) {
+  constexpr std::string_view kReplacement = "\xEF\xBF\xBD";
   std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    if (u < 0x80) {
+      switch (s[i]) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&apos;"; break;
+        default: out += (u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f ? kReplacement : s.substr(i, 1);
+      }
+      ++i;
+      continue;
     }
+    // A multi-byte UTF-8 sequence: its length from the lead byte, then continuation bytes only.
+    const std::size_t length = u >= 0xF0 && u < 0xF5 ? 4 : u >= 0xE0 ? 3 : u >= 0xC2 && u < 0xE0 ? 2 : 0;
+    bool valid = length > 0 && i + length <= s.size();
+    for (std::size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
+    // U+FFFE and U+FFFF are not XML characters either.
+    if (valid && length == 3 && u == 0xEF && static_cast<unsigned char>(s[i + 1]) == 0xBF &&
+        static_cast<unsigned char>(s[i + 2]) >= 0xBE)
+      valid = false;
+    out += valid ? s.substr(i, length) : kReplacement;
+    i += valid ? length : 1;
   }
   return out;
 }
@@ -174,6 +191,14 @@ std::string kml(const Course& course, std::span<const planning::AircraftState> f
   return out + "  </Document>\n</kml>\n";
 }
 
+// A CSV field per RFC 4180: quoted, with quotes doubled, when it holds a comma, a quote or a line break.
+std::string csv_field(std::string_view s) {
+  if (s.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(s);
+  std::string out = "\"";
+  for (const char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 std::string csv(const Course& course, const std::vector<MissionWaypoint>& waypoints) {
   const FlatEarth earth(home_or_default(course));
   constexpr std::array<const char*, 4> kKinds{"start", "gate", "turn", "end"};
@@ -181,7 +206,7 @@ std::string csv(const Course& course, const std::vector<MissionWaypoint>& waypoi
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const MissionWaypoint& w = waypoints[i];
     const GeoPoint g = earth.to_geo(w.position);
-    out += std::to_string(i) + "," + kKinds[static_cast<std::size_t>(w.kind)] + "," + w.name + "," + num(w.position.x()) +
+    out += std::to_string(i) + "," + kKinds[static_cast<std::size_t>(w.kind)] + "," + csv_field(w.name) + "," + num(w.position.x()) +
            "," + num(w.position.y()) + "," + num(w.position.z()) + "," + num(g.lat) + "," + num(g.lon) + "," + num(g.alt) + "\n";
   }
   return out;
@@ -257,14 +282,12 @@ std::string mission_text(const Course& course, std::span<const planning::Aircraf
 
 void export_mission(const Course& course, std::span<const planning::AircraftState> flown, ExportFormat format,
                     const std::filesystem::path& path) {
-  if (format == ExportFormat::gltf) {
-    write_gltf(course, flown, path);
-    return;
+  try {
+    if (format == ExportFormat::gltf) write_gltf(course, flown, path);
+    else write_file_atomically(path, mission_text(course, flown, format));
+  } catch (const FileWriteError& e) {
+    throw MissionExportError(e.what());
   }
-  const std::string text = mission_text(course, flown, format);
-  std::ofstream out(path, std::ios::binary);
-  if (out) out << text;
-  if (!out) throw MissionExportError(path.string() + ": cannot write: " + std::strerror(errno));
 }
 
 }  // namespace slalom::scene

@@ -2,29 +2,65 @@
 
 #include "octree_io.hpp"
 
+#include "slalom/scene/safe_file.hpp"
+#include "stderr_capture.hpp"
+
 #include <fstream>
 
 namespace slalom::scene {
 
 namespace detail {
 
+void check_octomap_header(std::istream& in, const std::string& name) {
+  constexpr std::string_view kMagic = "# Octomap OcTree binary file";
+  std::string head(kMagic.size(), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (!in || head != kMagic) throw OctomapLoadError("map '" + name + "': malformed: not an OctoMap binary (.bt) file");
+}
+
 std::unique_ptr<octomap::OcTree> read_octree(std::istream& in, const std::string& name) {
-  // readBinary checks the header line; its own diagnostics go to stderr, ours name the file.
+  // OctoMap reads the header with an unbounded getline: a large file without a newline would be read
+  // whole into one string. Check the first line ourselves.
+  const auto start = in.tellg();
+  check_octomap_header(in, name);
+  in.seekg(start);
   auto tree = std::make_unique<octomap::OcTree>(0.1);
-  if (!tree->readBinary(in)) throw OctomapLoadError("map '" + name + "': not an OctoMap binary (.bt) tree or truncated");
+  // OctoMap prints its own "ERROR: ..." lines to stderr; they belong in our message.
+  StderrCapture capture;
+  const bool read = tree->readBinary(in);
+  const std::string said = capture.finish();
+  if (!read)
+    throw OctomapLoadError("map '" + name + "': malformed: not an OctoMap binary (.bt) tree, or truncated" +
+                           (said.empty() ? "" : " (OctoMap: " + said + ")"));
   if (tree->getResolution() <= 0.0 || !std::isfinite(tree->getResolution()))
     throw OctomapLoadError("map '" + name + "': invalid resolution");
   if (tree->size() == 0) throw OctomapLoadError("map '" + name + "': contains no nodes");
   return tree;
 }
 
-std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw OctomapLoadError("map '" + name + "': file not found");
+namespace {
+
+std::ifstream open_map(const std::filesystem::path& file, std::uint64_t max_bytes) {
+  try {
+    check_input_file(file, max_bytes, "map");
+  } catch (const FileReadError& e) {
+    throw OctomapLoadError(e.what());
+  }
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw OctomapLoadError("map '" + name + "': cannot be opened");
-  return read_octree(in, name);
+  if (!in) throw OctomapLoadError("map '" + file.string() + "': unreadable: cannot be opened");
+  return in;
+}
+
+}  // namespace
+
+void check_octomap_file(const std::filesystem::path& file, std::uint64_t max_bytes) {
+  std::ifstream in = open_map(file, max_bytes);
+  check_octomap_header(in, file.string());
+}
+
+std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& file, std::uint64_t max_bytes) {
+  std::ifstream in = open_map(file, max_bytes);
+  return read_octree(in, file.string());
 }
 
 }  // namespace detail
@@ -51,6 +87,8 @@ OctomapSummary read_octomap_summary(std::istream& in, const std::string& name) {
   return summarize(*detail::read_octree(in, name));
 }
 
-OctomapSummary load_octomap_summary(const std::filesystem::path& file) { return summarize(*detail::load_octree(file)); }
+OctomapSummary load_octomap_summary(const std::filesystem::path& file, std::uint64_t max_bytes) {
+  return summarize(*detail::load_octree(file, max_bytes));
+}
 
 }  // namespace slalom::scene

@@ -58,7 +58,7 @@ TEST(CliValidate, SyntaxErrorNamesLineAndColumn) {
 TEST(CliValidate, MissingFileAndUsage) {
   const auto missing = run_cli("validate /nonexistent/none.course.json");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("/nonexistent/none.course.json: cannot open"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/none.course.json: file not found"), std::string::npos) << missing.output;
   EXPECT_EQ(run_cli("validate").exit_code, 2);
   EXPECT_EQ(run_cli("validate a b").exit_code, 2);
   EXPECT_EQ(run_cli("validate --help").exit_code, 0);
@@ -66,6 +66,7 @@ TEST(CliValidate, MissingFileAndUsage) {
 
 TEST(CliValidate, WarningsArePrintedButAllowed) {
   auto json = slalom::test::valid_course_json();
+  json["obstacles"].erase(2);  // its mesh file is not written here; validate reads the files a course names
   json["gates"][0]["raduis"] = 3;
   const fs::path path = write_file("warning.course.json", json.dump(2));
   const auto r = run_cli("validate " + path.string());

@@ -202,7 +202,7 @@ TEST(CourseIo, UnknownFieldsAreWarningsOnly) {
 TEST(CourseIo, MissingFileNamesTheFile) {
   const CourseLoad load = load_course("/nonexistent/x.course.json");
   EXPECT_FALSE(load.ok());
-  EXPECT_EQ(load.message(), "/nonexistent/x.course.json: cannot open: No such file or directory\n");
+  EXPECT_EQ(load.message(), "/nonexistent/x.course.json: file not found\n");
 }
 
 TEST(CourseIo, CollectsSeveralProblemsAtOnce) {

@@ -28,6 +28,9 @@ struct FlightOptions {
   // progress, leaving the result unfinished; on_step is called after every control step (progress).
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const planning::runtime::FlightRuntime&)> on_step;
+  // Called as the flight enters each phase ("building the map", "planning the global path", "flying"):
+  // what the CLI names when a run fails or runs out of time or memory.
+  std::function<void(const char* phase)> on_phase;
 };
 
 // A course flown end to end: the runtime's record and the first global plan (global_path.csv).

@@ -2,6 +2,9 @@
 
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/course_validation.hpp"
+#include "slalom/scene/safe_file.hpp"
+
+#include <cstdint>
 
 #include <filesystem>
 #include <optional>
@@ -23,8 +26,9 @@ struct CourseLoad {
   std::string message() const;  // one format_problem() line per problem, each ending in '\n'
 };
 
-// Reads and validates (validate()) a course file.
-CourseLoad load_course(const std::filesystem::path& path);
+// Reads and validates (validate()) a course file: a regular file of at most `max_bytes` (FileLimits),
+// nested at most 256 deep, every number within a double; each refusal is a problem naming the line.
+CourseLoad load_course(const std::filesystem::path& path, std::uint64_t max_bytes = FileLimits{}.course_bytes);
 // The same for JSON text; `source` names it in messages.
 CourseLoad parse_course(std::string_view json_text, std::string source = "<course>");
 

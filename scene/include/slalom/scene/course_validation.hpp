@@ -3,6 +3,8 @@
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/item_ref.hpp"
 
+#include "slalom/planning/vertical_policy.hpp"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,10 +22,32 @@ struct Problem {
   friend bool operator==(const Problem&, const Problem&) = default;
 };
 
-// Everything semantically wrong with an in-memory course: bad sizes and limits, gates and the start
-// outside the world or inside a known box or sphere (meshes and the octomap are not looked at), no gate,
-// duplicate gate ids. Pure and cheap, so the editor can call it on every change.
+// Everything semantically wrong with an in-memory course: every number outside its limit (the field
+// table, course_fields.hpp), turn radii and sensor range against the world, gates and the start outside
+// the world or inside a known box or sphere (meshes and the octomap are not looked at), no gate,
+// duplicate gate ids, too many gates or obstacles, names with control characters, and check_map_cost()
+// at the default scale. Pure and cheap, so the editor can call it on every change; `slalom validate`,
+// `plan` and `export` all go through it.
 std::vector<Problem> validate(const Course& course);
+
+// The scale a course is planned at: the map's voxel size and the lattice's vertical policy (the CLI's
+// --resolution and --vertical-policy).
+struct PlanScale {
+  double resolution = 1.0;
+  planning::VerticalPolicy policy = planning::VerticalPolicy::successive;
+};
+
+// What planning the course would take, estimated from the course alone (meshes and the map unread).
+struct MapCost {
+  double world_voxels = 0.0;
+  std::vector<double> obstacle_voxels;  // per obstacle: boxes and spheres clipped to the world, meshes 0
+  Eigen::Vector3d lattice_cell = Eigen::Vector3d::Zero();    // metres
+  Eigen::Vector3d lattice_counts = Eigen::Vector3d::Zero();  // the global lattice's cells per axis
+};
+// The one place that knows the map's and the lattice's capacity: update it with the map's data structure.
+MapCost estimate_map_cost(const Course& course, const PlanScale& scale = {});
+// Errors where the estimate exceeds what the map or the lattice can hold, each naming the field to change.
+std::vector<Problem> check_map_cost(const Course& course, const PlanScale& scale = {});
 
 bool has_errors(const std::vector<Problem>& problems);
 

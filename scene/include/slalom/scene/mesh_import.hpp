@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -28,8 +29,9 @@ struct TriangleMesh {
 };
 
 // Reads OBJ, STL, PLY, glTF/GLB (anything assimp reads), every node's transform applied. Throws
-// MeshImportError when the file is missing, unreadable, or holds no triangle.
-TriangleMesh load_mesh(const std::filesystem::path& file);
+// MeshImportError saying which: not found, not a regular file, unreadable, larger than `max_bytes`,
+// malformed, or holding no triangle.
+TriangleMesh load_mesh(const std::filesystem::path& file, std::uint64_t max_bytes = std::uint64_t{2} << 30);
 
 // The same from bytes; `extension_hint` is the format's file extension ("obj", "glb"), `name` is what
 // messages call the data.
@@ -39,5 +41,9 @@ TriangleMesh load_mesh_from_memory(std::span<const std::byte> data, const std::s
 // The course's placement: scale, then rotate about x, then y, then z (degrees), then translate.
 Eigen::Matrix3d mesh_rotation(const Eigen::Vector3d& rotate_deg);
 TriangleMesh placed(const TriangleMesh& mesh, const MeshShape& shape);
+
+// Why a placed mesh cannot be an obstacle of the world (larger than the world on some axis: a scale
+// meant for other units), or nullopt.
+std::optional<std::string> placement_problem(const TriangleMesh& placed_mesh, const WorldBounds& world);
 
 }  // namespace slalom::scene

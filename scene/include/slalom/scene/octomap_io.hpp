@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <istream>
 #include <stdexcept>
@@ -28,6 +29,6 @@ struct OctomapSummary {
 // Reads an OctoMap binary tree (`.bt`); `name` is what messages call the stream. Throws OctomapLoadError
 // when the data is not a `.bt` map, is truncated, or holds no node.
 OctomapSummary read_octomap_summary(std::istream& in, const std::string& name);
-OctomapSummary load_octomap_summary(const std::filesystem::path& file);
+OctomapSummary load_octomap_summary(const std::filesystem::path& file, std::uint64_t max_bytes = std::uint64_t{2} << 30);
 
 }  // namespace slalom::scene
