@@ -105,7 +105,7 @@ void tube(TriangleMesh& m, const std::vector<Vector3d>& points, double radius, i
 }
 
 TriangleMesh gate_mesh(const Gate& g) {
-  TriangleMesh m{"gate " + g.id, gate, {}, {}};
+  TriangleMesh m{"", gate, {}, {}};
   const Vector3d normal = direction_from_deg(g.yaw_deg, g.pitch_deg);
   const Vector3d u = normal.cross(std::abs(normal.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).normalized();
   const Vector3d v = normal.cross(u);
@@ -150,24 +150,39 @@ aiMaterial* material(const char* name, float r, float g, float b) {
   return mat;
 }
 
+// `m` added to `into`, its indices shifted past `into`'s vertices.
+void append(TriangleMesh& into, const TriangleMesh& m) {
+  const auto base = static_cast<unsigned>(into.vertices.size());
+  into.vertices.insert(into.vertices.end(), m.vertices.begin(), m.vertices.end());
+  for (const auto& t : m.triangles) into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+// One mesh per material, not per item: assimp's glTF exporter grows its buffer by exact size and copies
+// it for every accessor, so thousands of meshes cost quadratic time (10,000 gates: minutes).
 std::vector<TriangleMesh> course_meshes(const Course& course, std::span<const planning::AircraftState> flown) {
   std::vector<TriangleMesh> meshes;
   const WorldBounds& w = course.world;
   meshes.push_back(box_mesh("ground", BoxShape{w.min - Vector3d(0, 0, 0.5), Vector3d(w.max.x(), w.max.y(), w.min.z())}, ground));
-  for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
-    const Obstacle& o = course.obstacles[i];
-    const std::string name = "obstacle " + std::to_string(i) + (o.known ? "" : " (unknown)");
-    const unsigned mat = o.known ? known_obstacle : unknown_obstacle;
-    if (const auto* box = std::get_if<BoxShape>(&o.shape)) meshes.push_back(box_mesh(name, *box, mat));
-    else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) meshes.push_back(sphere_mesh(name, *sphere, mat));
+  TriangleMesh known{"known obstacles", known_obstacle, {}, {}}, unknown{"unknown obstacles", unknown_obstacle, {}, {}};
+  for (const Obstacle& o : course.obstacles) {
+    TriangleMesh& into = o.known ? known : unknown;
+    if (const auto* box = std::get_if<BoxShape>(&o.shape)) append(into, box_mesh("", *box, into.material));
+    else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) append(into, sphere_mesh("", *sphere, into.material));
   }
-  for (const Gate& g : course.gates) meshes.push_back(gate_mesh(g));
+  TriangleMesh gates{"gates", gate, {}, {}};
+  for (const Gate& g : course.gates) append(gates, gate_mesh(g));
+  for (TriangleMesh* m : {&known, &unknown, &gates})
+    if (!m->triangles.empty()) meshes.push_back(std::move(*m));
   meshes.push_back(sphere_mesh("start", SphereShape{course.start.position, 2.0}, start));
 
-  // Drop repeated points: the tube needs a direction at every point.
-  std::vector<Vector3d> points;
+  // Drop repeated points (the tube needs a direction at every point), then the points the tube does not
+  // need: within 5 cm of the line through their neighbours (a tenth of its radius). A long flight keeps
+  // its shape in a fraction of the vertices.
+  std::vector<Vector3d> dense;
   for (const auto& s : flown)
-    if (points.empty() || (s.position - points.back()).norm() > 1e-6) points.push_back(s.position);
+    if (dense.empty() || (s.position - dense.back()).norm() > 1e-6) dense.push_back(s.position);
+  std::vector<Vector3d> points;
+  for (const std::size_t i : douglas_peucker(dense, 0.05)) points.push_back(dense[i]);
   if (points.size() >= 2) {
     TriangleMesh m{"flown path", path, {}, {}};
     tube(m, points, 0.5, 6, false);

@@ -191,8 +191,9 @@ TEST_F(NodeReaders, GltfPassesTheKhronosValidator) {
   }
   EXPECT_TRUE(fs::exists(dir_ / "mission.bin")) << "the .gltf's buffer sits beside it";
   const json gltf = json::parse(std::ifstream(dir_ / "mission.gltf"));
-  // ground, 2 analytic obstacles (the mesh is not exported), 2 gates, start, flown path
-  EXPECT_EQ(gltf["meshes"].size(), 7u);
+  // One mesh per material: ground, known and unknown obstacles (the mesh is not exported), the gates,
+  // start, flown path.
+  EXPECT_EQ(gltf["meshes"].size(), 6u);
 }
 
 TEST_F(NodeReaders, GltfValidatorCatchesABrokenFile) {
