@@ -103,6 +103,16 @@ class CliHostile : public testing::Test {
     }
   }
 
+  // Each case an edit of base_course(), refused as expect_refused() says.
+  void expect_each_refused(const std::vector<slalom::test::CourseErrorCase>& cases) const {
+    for (const auto& c : cases) {
+      SCOPED_TRACE(c.name);
+      J j = base_course();
+      c.edit(j);
+      expect_refused(course(j).string(), c.field, c.message);
+    }
+  }
+
   fs::path dir_;
 };
 
@@ -193,12 +203,7 @@ TEST_F(CliHostile, NumbersThePlannerCannotAffordAreRefusedByValidateToo) {
       {"huge sphere", [](J& j) { j["obstacles"].push_back({{"type", "sphere"}, {"center", {600, 600, 250}}, {"radius", 1e5}, {"known", false}}); },
        "obstacles[2]", "the obstacles together may cover at most"},
   };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.name);
-    J j = base_course();
-    c.edit(j);
-    expect_refused(course(j).string(), c.field, c.message);
-  }
+  expect_each_refused(cases);
 }
 
 TEST_F(CliHostile, TooManyObstaclesOrGatesAreRefused) {
@@ -323,12 +328,7 @@ TEST_F(CliHostile, ValueClassesNameTheField) {
       {"missing file field", [](J& j) { j["obstacles"].push_back({{"type", "mesh"}}); }, "obstacles[2].file", "missing"},
       {"very long id", [](J& j) { j["gates"][1]["id"] = std::string(5000, 'x'); }, "gates[1].id", "more than 1024"},
   };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.name);
-    J j = base_course();
-    c.edit(j);
-    expect_refused(course(j).string(), c.field, c.message);
-  }
+  expect_each_refused(cases);
 }
 
 TEST_F(CliHostile, ABomAndUnicodeAreReadAsText) {
