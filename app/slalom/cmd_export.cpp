@@ -34,10 +34,7 @@ int run_export(std::span<const std::string_view> raw) {
   std::vector<std::filesystem::path> outputs{out};
   if (*format == scene::ExportFormat::gltf && std::filesystem::path(out).extension() != ".glb")
     outputs.push_back(std::filesystem::path(out).replace_extension(".bin"));
-  for (const auto& stuck : scene::remove_outputs(outputs)) {
-    std::cerr << "slalom export: cannot remove the earlier " << stuck.string() << "\n";
-    return kExitBadInput;
-  }
+  if (!remove_earlier_outputs("slalom export", outputs)) return kExitBadInput;
   const BudgetGuard guard(budget, "slalom export", outputs);
   options.cancel = guard.cancel();
 

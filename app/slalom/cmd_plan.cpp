@@ -28,10 +28,7 @@ int run_plan(std::span<const std::string_view> raw) {
   // of the three, so no earlier run's files pass for its own.
   const std::vector<std::filesystem::path> outputs{out_dir / "report.json", out_dir / "trajectory.csv",
                                                    out_dir / "global_path.csv"};
-  for (const auto& stuck : scene::remove_outputs(outputs)) {
-    std::cerr << "slalom plan: cannot remove the earlier " << stuck.string() << "\n";
-    return kExitBadInput;
-  }
+  if (!remove_earlier_outputs("slalom plan", outputs)) return kExitBadInput;
   const BudgetGuard guard(budget, "slalom plan", outputs);
   options.cancel = guard.cancel();
 

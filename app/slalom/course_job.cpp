@@ -89,6 +89,12 @@ std::optional<scene::Course> load_course_or_report(const std::string& path, cons
   return load.course;
 }
 
+bool remove_earlier_outputs(std::string_view command, const std::vector<std::filesystem::path>& outputs) {
+  const auto stuck = scene::remove_outputs(outputs);
+  for (const auto& p : stuck) std::cerr << command << ": cannot remove the earlier " << p.string() << "\n";
+  return stuck.empty();
+}
+
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
                                                  const scene::FlightOptions& options) {
   const auto cost = scene::check_map_cost(course, {options.environment.resolution, options.global.policy});

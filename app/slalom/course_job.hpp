@@ -6,7 +6,10 @@
 #include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/safe_file.hpp"
 
+#include <filesystem>
 #include <optional>
+#include <string_view>
+#include <vector>
 #include <set>
 #include <string>
 
@@ -29,6 +32,10 @@ scene::FileLimits file_limits(const Args& args);  // UsageError on a bad value
 // Reads and validates the course, then checks the files it names (check_course_files); prints every
 // problem; nullopt when there is an error.
 std::optional<scene::Course> load_course_or_report(const std::string& path, const scene::FileLimits& limits = {});
+
+// Removes what an earlier run wrote to `outputs` (report.json first, when listed first), so that a run
+// that fails leaves none of them; false (message printed) when one cannot be removed.
+bool remove_earlier_outputs(std::string_view command, const std::vector<std::filesystem::path>& outputs);
 
 // Flies the course after checking what it costs at the options' scale (check_map_cost); nullopt
 // (message printed, naming the course file) when a mesh, map or option is bad. Sets the phase
