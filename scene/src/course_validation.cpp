@@ -1,6 +1,7 @@
 #include "slalom/scene/course_validation.hpp"
 
 #include "course_fields.hpp"
+#include "slalom/scene/environment.hpp"
 #include "slalom/scene/shape_geometry.hpp"
 
 #include "slalom/planning/aircraft_limits.hpp"
@@ -144,11 +145,12 @@ void check_point(Checker& check, const Course& course, const std::string& field,
 
 namespace {
 
-// What the map and the lattice can hold (estimate_map_cost). The map is a dense bit grid (voxel_grid.hpp)
-// of at most Environment's 4e9 cells; every obstacle cell is also kept in a list and the octree, about
-// 100 bytes and a microsecond each; the lattice keeps 8 bytes per cell and indexes each axis in 16 bits.
-constexpr double kMaxWorldVoxels = 4e9;
-constexpr double kMaxObstacleVoxels = 2e7;
+// What the map and the lattice can hold (estimate_map_cost). The map is sparse (sparse_map.hpp): its memory
+// follows the known obstacles' blocks, bounded by estimate_map_footprint; unknown obstacles are voxelised up
+// front into lists, about 100 bytes and a microsecond a voxel; the lattice keeps 8 bytes per cell and
+// indexes each axis in 16 bits.
+constexpr double kMaxMapBytes = 8.0 * (1ull << 30);
+constexpr double kMaxUnknownVoxels = 2e7;
 constexpr double kMaxLatticeCells = 2e7;
 constexpr double kMaxLatticeAxisCells = 65535;
 
@@ -174,11 +176,13 @@ std::string cells_text(double n) {
 MapCost estimate_map_cost(const Course& c, const PlanScale& scale) {
   MapCost cost;
   const double r = scale.resolution;
-  cost.world_voxels = clipped_cells(c.world.min, c.world.max, c.world, r);
+  cost.map_bytes = static_cast<double>(estimate_map_footprint(c, {.resolution = r}).bytes);
   cost.obstacle_voxels.reserve(c.obstacles.size());
   for (const Obstacle& o : c.obstacles) {
     double cells = 0.0;
-    if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
+    if (o.known) {
+      // In the map's blocks: counted by map_bytes.
+    } else if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
       cells = clipped_cells(box->min, box->max, c.world, r);
     } else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) {
       const Eigen::Vector3d half = Eigen::Vector3d::Constant(sphere->radius);
@@ -200,16 +204,16 @@ std::vector<Problem> check_map_cost(const Course& c, const PlanScale& scale) {
   Checker check(problems);
   const MapCost cost = estimate_map_cost(c, scale);
   const std::string at = " at the map resolution of " + format_number(scale.resolution) + " m";
-  if (!(cost.world_voxels <= kMaxWorldVoxels))
-    check.error("world.max", "the world is " + cells_text(cost.world_voxels) + " voxels" + at + ", more than the " +
-                                 cells_text(kMaxWorldVoxels) + " the map can hold");
+  if (!(cost.map_bytes <= kMaxMapBytes))
+    check.error("obstacles", "the map of the known obstacles would take about " + cells_text(cost.map_bytes / 1e6) +
+                                 " MB" + at + ", more than the " + cells_text(kMaxMapBytes / 1e6) + " MB it may use");
   double total = 0.0;
   for (std::size_t i = 0; i < cost.obstacle_voxels.size(); ++i) {
     total += cost.obstacle_voxels[i];
-    if (!(total <= kMaxObstacleVoxels)) {
+    if (!(total <= kMaxUnknownVoxels)) {
       check.error("obstacles[" + std::to_string(i) + "]",
-                  "covers " + cells_text(cost.obstacle_voxels[i]) + " voxels" + at + ": the obstacles together may cover at most " +
-                      cells_text(kMaxObstacleVoxels) + " (" + cells_text(total) + " so far)",
+                  "covers " + cells_text(cost.obstacle_voxels[i]) + " voxels" + at + ": the unknown obstacles together may cover at most " +
+                      cells_text(kMaxUnknownVoxels) + " (" + cells_text(total) + " so far)",
                   ItemRef{ItemRef::Kind::obstacle, static_cast<int>(i)});
       break;
     }

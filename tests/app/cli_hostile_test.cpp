@@ -192,16 +192,17 @@ TEST_F(CliHostile, NumbersThePlannerCannotAffordAreRefusedByValidateToo) {
       {"flat climb", [](J& j) { j["aircraft"] = {{"max_climb_deg", 0.001}}; }, "aircraft.max_climb_deg", "between 1 and 89"},
       {"world max 1e308", [](J& j) { j["world"]["max"][0] = 1e308; }, "world.max[0]", "at most 1e+06"},
       {"world min -1e10", [](J& j) { j["world"]["min"][2] = -1e10; }, "world.min[2]", "at least -1e+06"},
-      {"world 100 km", [](J& j) { j["world"]["max"] = {100000, 100000, 300}; }, "world.max", "voxels at the map resolution"},
-      {"world 1000 km tall", [](J& j) { j["world"]["max"] = {660, 660, 1000000}; }, "world.max", "voxels at the map resolution"},
+      // The sparse map holds any world; the lattice over it is what runs out.
+      {"world 100 km", [](J& j) { j["world"]["max"] = {100000, 100000, 300}; }, "aircraft.min_turn_radius", "the planner's lattice would be"},
+      {"world 1000 km tall", [](J& j) { j["world"]["max"] = {660, 660, 1000000}; }, "aircraft.max_climb_deg", "the planner's lattice would be"},
       {"unknown box covering the world",
        [](J& j) { j["obstacles"].push_back({{"type", "box"}, {"min", {-1, -1, -1}}, {"max", {700, 700, 400}}, {"known", false}}); },
-       "obstacles[2]", "the obstacles together may cover at most"},
+       "obstacles[2]", "the unknown obstacles together may cover at most"},
       {"sphere of radius 1e308",
        [](J& j) { j["obstacles"].push_back({{"type", "sphere"}, {"center", {500, 500, 200}}, {"radius", 1e308}, {"known", false}}); },
        "obstacles[2].radius", "at most 1e+06"},
       {"huge sphere", [](J& j) { j["obstacles"].push_back({{"type", "sphere"}, {"center", {600, 600, 250}}, {"radius", 1e5}, {"known", false}}); },
-       "obstacles[2]", "the obstacles together may cover at most"},
+       "obstacles[2]", "the unknown obstacles together may cover at most"},
   };
   expect_each_refused(cases);
 }
@@ -389,9 +390,10 @@ TEST_F(CliHostile, AMemoryLimitStopsTheRunNamingThePhase) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "no address-space limit under AddressSanitizer";
 #endif
-  // 2.9e9 voxels: within what the map can hold, far more than 300 MB.
+  // A known box 1.9 km wide, away from the gates: within what the map may use, far more than 300 MB of blocks.
   J j = base_course();
   j["world"]["max"] = {3000, 3000, 320};
+  j["obstacles"].push_back({{"type", "box"}, {"min", {1000, 1000, 0}}, {"max", {2900, 2900, 40}}, {"known", true}});
   const fs::path path = course(j);
   plant_stale_outputs("plan");
   const Timed t = run_cli("plan " + path.string() + " --out " + (dir_ / "out").string() + " --memory-limit 300" + kBudget);

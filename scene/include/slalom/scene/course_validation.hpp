@@ -39,8 +39,8 @@ struct PlanScale {
 
 // What planning the course would take, estimated from the course alone (meshes and the map unread).
 struct MapCost {
-  double world_voxels = 0.0;
-  std::vector<double> obstacle_voxels;  // per obstacle: boxes and spheres clipped to the world, meshes 0
+  double map_bytes = 0.0;               // estimate_map_footprint of the known boxes and spheres
+  std::vector<double> obstacle_voxels;  // per obstacle: unknown boxes and spheres clipped to the world, else 0
   Eigen::Vector3d lattice_cell = Eigen::Vector3d::Zero();    // metres
   Eigen::Vector3d lattice_counts = Eigen::Vector3d::Zero();  // the global lattice's cells per axis
 };
