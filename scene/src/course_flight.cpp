@@ -1,5 +1,6 @@
 #include "slalom/scene/course_flight.hpp"
 
+#include "slalom/scene/course_io.hpp"
 #include "slalom/scene/course_validation.hpp"
 #include "slalom/scene/sensed_environment.hpp"
 
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <numbers>
@@ -124,6 +126,14 @@ std::string trajectory_csv(const planning::runtime::RuntimeResult& result) {
   return out;
 }
 
+std::string course_hash(const Course& course) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : serialize_course(course)) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 std::string flight_report_json(const Course& course, const CourseFlight& flight, const FlightOptions& options) {
   using nlohmann::json;
   const auto& r = flight.result;
@@ -139,6 +149,7 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
       {"status", planning::runtime::to_string(r.status)},
       {"reason", r.reason},
       {"course", course.name},
+      {"course_hash", course_hash(course)},
       {"gates_total", course.gates.size()},
       {"gates_passed", r.gates_passed.size()},
       {"replans", r.replans},

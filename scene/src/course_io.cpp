@@ -216,8 +216,15 @@ void read_course(Reader& r, const Json& root, Course& c) {
     r.unknown_fields(*h, "home", {"lat", "lon", "alt"});
     c.home = home;
   }
+  if (const Json* e = r.object(root, "", "expect", false)) {
+    for (auto [key, out] : {std::pair{"max_replans", &c.expect.max_replans}, std::pair{"max_flight_time_s", &c.expect.max_flight_time_s}}) {
+      double v = 0;
+      if (const Json* j = r.member(*e, "expect", key, false); j && r.number_value(*j, join("expect", key), v)) *out = v;
+    }
+    r.unknown_fields(*e, "expect", {"max_replans", "max_flight_time_s"});
+  }
   r.unknown_fields(root, "", {"format", "version", "name", "world", "aircraft", "start", "gates",
-                              "align_tolerance_deg", "obstacles", "octomap", "home"});
+                              "align_tolerance_deg", "obstacles", "octomap", "home", "expect"});
 }
 
 // Line and column (1-based) of the byte at which the parser stopped.
@@ -270,6 +277,8 @@ Json course_json(const Course& c) {
   }
   if (c.octomap) root["octomap"] = {{"file", c.octomap->file}};
   if (c.home) root["home"] = {{"lat", c.home->lat}, {"lon", c.home->lon}, {"alt", c.home->alt}};
+  if (c.expect.max_replans) root["expect"]["max_replans"] = *c.expect.max_replans;
+  if (c.expect.max_flight_time_s) root["expect"]["max_flight_time_s"] = *c.expect.max_flight_time_s;
   return root;
 }
 

@@ -109,6 +109,10 @@ std::vector<Problem> validate(const Course& c) {
   if (!(c.align_tolerance_deg > 0.0 && c.align_tolerance_deg <= 90.0))
     check.error("align_tolerance_deg", format_number(c.align_tolerance_deg) + " must be greater than 0 and at most 90");
 
+  if (const auto& n = c.expect.max_replans; n && !(*n >= 0.0 && *n == std::floor(*n)))
+    check.error("expect.max_replans", format_number(*n) + " must be a whole number, 0 or more");
+  if (const auto& t = c.expect.max_flight_time_s) check.positive("expect.max_flight_time_s", *t);
+
   const ItemRef start_ref{ItemRef::Kind::start, 0};
   check_point(check, c, "start.position", c.start.position, "start", start_ref);
   if (!(std::abs(c.start.pitch_deg) <= a.max_climb_deg))

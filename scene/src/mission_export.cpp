@@ -1,4 +1,5 @@
 #include "slalom/scene/mission_export.hpp"
+#include "slalom/scene/xml_text.hpp"
 
 #include "gltf_export.hpp"
 #include "slalom/scene/course_validation.hpp"
@@ -132,20 +133,6 @@ std::string wpl(const Course& course, const std::vector<MissionWaypoint>& waypoi
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const GeoPoint g = earth.to_geo(waypoints[i].position);
     out += row(i + 1, 0, kFrameGlobalRelativeAlt, waypoints[i].acceptance_radius, g.lat, g.lon, waypoints[i].position.z());
-  }
-  return out;
-}
-
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
   }
   return out;
 }

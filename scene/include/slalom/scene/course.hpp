@@ -87,6 +87,14 @@ struct GeoHome {
   friend bool operator==(const GeoHome&, const GeoHome&) = default;
 };
 
+// What `slalom check` demands of a flight besides passing every gate; unset means no limit.
+struct FlightExpectations {
+  std::optional<double> max_replans;
+  std::optional<double> max_flight_time_s;
+  bool empty() const { return !max_replans && !max_flight_time_s; }
+  friend bool operator==(const FlightExpectations&, const FlightExpectations&) = default;
+};
+
 struct Course {
   std::string name;
   WorldBounds world;
@@ -97,6 +105,7 @@ struct Course {
   std::vector<Obstacle> obstacles;
   std::optional<OctomapRef> octomap;
   std::optional<GeoHome> home;
+  FlightExpectations expect;
   friend bool operator==(const Course&, const Course&) = default;
 };
 

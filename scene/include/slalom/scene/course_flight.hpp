@@ -53,6 +53,10 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
 // The flown trajectory as the mission exporter's samples (mission_export.hpp), at the course's speed.
 std::vector<planning::AircraftState> flown_states(const CourseFlight& flight);
 
+// Identifies the course a report was made from (report.json's course_hash): FNV-1a 64 of the course as
+// serialize_course() writes it, in hex. Formatting and field order of the file do not change it.
+std::string course_hash(const Course& course);
+
 // The files of course-format.md.
 std::string trajectory_csv(const planning::runtime::RuntimeResult& result);
 std::string flight_report_json(const Course& course, const CourseFlight& flight, const FlightOptions& options);
