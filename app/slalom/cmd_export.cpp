@@ -1,5 +1,7 @@
 #include "command.hpp"
 #include "course_job.hpp"
+#include "plan_dir.hpp"
+#include "progress.hpp"
 
 #include "slalom/scene/mission_export.hpp"
 
@@ -9,10 +11,22 @@ namespace slalom::app {
 
 namespace {
 
+// --from DIR: the plan `slalom plan --out DIR` made, when it was made from this course.
+std::optional<SavedPlan> read_saved_plan_or_report(const std::string& dir, const scene::Course& course, const Args& args) {
+  for (const auto& flag : flight_flags())
+    if (args.has(flag)) throw UsageError{flag + " plans; --from exports a plan already made"};
+  try {
+    return read_plan_dir(dir, course);
+  } catch (const PlanDirError& e) {
+    std::cerr << "slalom export: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
 int run_export(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
-  flags.insert({"--format", "--out"});
-  const Args args(raw, flags);
+  flags.insert({"--format", "--out", "--from"});
+  const Args args(raw, flags, progress_switches());
   const std::string path = args.positional_at(0, "COURSE");
   if (args.positional().size() > 1) throw UsageError{"unexpected argument '" + args.positional()[1] + "'"};
   const std::string format_name = args.required("--format");
@@ -24,23 +38,31 @@ int run_export(std::span<const std::string_view> raw) {
 
   const auto course = load_course_or_report(path);
   if (!course) return kExitBadInput;
-  const auto flight = fly_or_report(*course, path, options);
-  if (!flight) return kExitBadInput;
+  std::optional<SavedPlan> plan;
+  if (const auto from = args.value("--from")) {
+    plan = read_saved_plan_or_report(*from, *course, args);
+  } else {
+    ProgressLine progress(args);
+    const auto flight = fly_showing_progress(*course, path, options, progress);
+    progress.clear();
+    if (flight) plan = SavedPlan{scene::flown_states(*flight), flight->result.status == planning::runtime::FlightStatus::ok, flight->result.reason};
+  }
+  if (!plan) return kExitBadInput;
   try {
-    scene::export_mission(*course, scene::flown_states(*flight), *format, out);
+    scene::export_mission(*course, plan->states, *format, out);
   } catch (const scene::MissionExportError& e) {
     std::cerr << "slalom export: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const bool flown = flight->result.status == planning::runtime::FlightStatus::ok;
-  std::cout << "wrote " << out << (flown ? "" : " (the course was not flown: " + flight->result.reason + ")") << "\n";
+  const bool flown = plan->flown;
+  std::cout << "wrote " << out << (flown ? "" : " (the course was not flown: " + plan->reason + ")") << "\n";
   return flown ? kExitOk : kExitNotFlown;
 }
 
 const bool registered = register_command({
     "export",
     "plan the course and export the mission",
-    "usage: slalom export COURSE --format qgc-plan|wpl|kml|csv|gltf --out FILE\n\n"
+    "usage: slalom export COURSE --format qgc-plan|wpl|kml|csv|gltf --out FILE [--from DIR] [options]\n\n"
     "  qgc-plan  QGroundControl .plan (fixed-wing mission of MAV_CMD_NAV_WAYPOINT, relative altitude)\n"
     "  wpl       QGC WPL 110 waypoint list, row 0 home\n"
     "  kml       the flown path and the gates for Google Earth, absolute altitude\n"
@@ -49,7 +71,9 @@ const bool registered = register_command({
     "The course is planned and flown first (as `slalom plan`); the mission follows the flown path, thinned\n"
     "to gates and turn points. Geographic coordinates are taken around the course's `home` (default in\n"
     "docs/file-formats.md).\n\n"
-    + std::string(kFlightOptionsHelp) +
+    "  --from DIR   export the plan `slalom plan COURSE --out DIR` made instead of planning again; refused\n"
+    "               (exit 2) when DIR was made from another course or the course changed since\n\n"
+    + std::string(kFlightOptionsHelp) + kProgressHelp +
     "\nExit status: 0 written, 1 written but the course could not be flown, 2 bad input or usage, or the\n"
     "file cannot be written.\n",
     run_export,

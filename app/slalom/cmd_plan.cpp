@@ -1,5 +1,6 @@
 #include "command.hpp"
 #include "course_job.hpp"
+#include "progress.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 int run_plan(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
   flags.insert("--out");
-  const Args args(raw, flags);
+  const Args args(raw, flags, progress_switches());
   const std::string course_path = args.positional_at(0, "COURSE");
   const std::filesystem::path out_dir = args.required("--out");
   const scene::FlightOptions options = flight_options(args);
@@ -26,7 +27,9 @@ int run_plan(std::span<const std::string_view> raw) {
   const auto course = load_course_or_report(course_path);
   if (!course) return kExitBadInput;
 
-  const auto flown = fly_or_report(*course, course_path, options);
+  ProgressLine progress(args);
+  const auto flown = fly_showing_progress(*course, course_path, options, progress);
+  progress.clear();
   if (!flown) return kExitBadInput;
   const scene::CourseFlight& flight = *flown;
 
@@ -55,7 +58,7 @@ const bool registered = register_command({
     "Plans the global lattice path over the known obstacles, flies it with the aircraft model, senses\n"
     "unknown obstacles and replans around them (local planner, then global replan, then the emergency\n"
     "plan), and writes DIR/trajectory.csv, DIR/global_path.csv and DIR/report.json (docs/course-format.md).\n\n"
-    + std::string(kFlightOptionsHelp) +
+    + std::string(kFlightOptionsHelp) + kProgressHelp +
     "\n"
     "exit status: 0 all gates passed, 1 not flown (no plan, or the emergency plan took over), 2 bad input.\n",
     run_plan,

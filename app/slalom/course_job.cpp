@@ -49,22 +49,22 @@ scene::FlightOptions flight_options(const Args& args) {
   return options;
 }
 
-std::optional<scene::Course> load_course_or_report(const std::string& path) {
+std::optional<scene::Course> load_course_or_report(const std::string& path, std::ostream& err) {
   const scene::CourseLoad load = scene::load_course(path);
-  std::cerr << load.message();
+  err << load.message();
   return load.course;
 }
 
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
-                                                 const scene::FlightOptions& options) {
+                                                 const scene::FlightOptions& options, std::ostream& err) {
   try {
     return scene::fly_course(course, std::filesystem::path(course_path).parent_path(), options);
   } catch (const scene::MeshImportError& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    err << course_path << ": " << e.what() << "\n";
   } catch (const scene::OctomapLoadError& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    err << course_path << ": " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    err << course_path << ": " << e.what() << "\n";
   }
   return std::nullopt;
 }

@@ -5,6 +5,7 @@
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/course_flight.hpp"
 
+#include <iostream>
 #include <optional>
 #include <set>
 #include <string>
@@ -20,11 +21,12 @@ extern const char* const kFlightOptionsHelp;
 
 scene::FlightOptions flight_options(const Args& args);  // UsageError on a bad value
 
-// Prints the loader's problems; nullopt when the course has errors.
-std::optional<scene::Course> load_course_or_report(const std::string& path);
+// Prints the loader's problems to `err`; nullopt when the course has errors.
+std::optional<scene::Course> load_course_or_report(const std::string& path, std::ostream& err = std::cerr);
 
-// Flies the course; nullopt (message printed, naming the course file) when a mesh, map or option is bad.
+// Flies the course; nullopt (message printed to `err`, naming the course file) when a mesh, map or option
+// is bad.
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
-                                                 const scene::FlightOptions& options);
+                                                 const scene::FlightOptions& options, std::ostream& err = std::cerr);
 
 }  // namespace slalom::app
