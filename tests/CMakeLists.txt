@@ -4,6 +4,7 @@ include(GoogleTest)
 # Where tests find fixtures: the repo's assets and the shared real data beside the clone.
 set(SLALOM_TEST_DEFINES
   SLALOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLALOM_PROJECT_VERSION="${PROJECT_VERSION}"
   SLALOM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # One GoogleTest executable per library: tests/<lib>/*.cpp.
@@ -35,6 +36,12 @@ slalom_library_tests(app slalom_scene)
 if(SLALOM_BUILD_UI)
   slalom_library_tests(ui slalom_ui)
   add_subdirectory(bench)
+  # The .deb, unpacked into a temporary prefix; needs the whole build (run after `cmake --build`).
+  add_test(NAME installed_deb
+    COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_deb -DVERSION=${PROJECT_VERSION}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/app/installed_deb_test.cmake)
+  set_tests_properties(installed_deb PROPERTIES TIMEOUT 600)
 endif()
 
 add_test(NAME layering

@@ -9,5 +9,6 @@ target_include_directories(slalom_ui PUBLIC include)
 target_link_libraries(slalom_ui
   PUBLIC slalom_scene slalom_planning Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
          OpenGL::OpenGL OpenGL::EGL)
-# The playback dock draws the aircraft with assets/meshes/aircraft.obj.
+# The playback dock draws the aircraft with assets/meshes/aircraft.obj; installed, scene::asset_dir() finds
+# it under the prefix instead.
 target_compile_definitions(slalom_ui PRIVATE SLALOM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,5 +1,7 @@
 #include "command.hpp"
 
+#include "slalom_version.hpp"
+
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -28,7 +30,7 @@ namespace {
 
 void print_help(std::ostream& out) {
   out << "slalom: plan, fly, export and render Slalom Studio courses headlessly.\n\n"
-         "usage: slalom COMMAND [ARGS...]\n\ncommands:\n";
+         "usage: slalom COMMAND [ARGS...]\n       slalom --version\n\ncommands:\n";
   for (const auto& c : slalom::app::commands()) out << "  " << c.name << std::string(10 - std::min<std::size_t>(9, c.name.size()), ' ') << c.summary << "\n";
   out << "\n`slalom COMMAND --help` shows the options of a command.\n"
          "exit status: 0 success, 1 the course could not be flown, 2 bad input or usage.\n";
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
   if (args.empty()) {
     print_help(std::cerr);
     return kExitBadInput;
+  }
+  if (args[0] == "--version") {
+    std::cout << "slalom " SLALOM_VERSION << (*SLALOM_GIT_REVISION ? " (git " SLALOM_GIT_REVISION ")" : "") << "\n";
+    return kExitOk;
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_help(std::cout);

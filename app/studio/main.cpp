@@ -4,11 +4,23 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include "slalom_version.hpp"
+
+#include <cstdio>
+#include <cstring>
 #include <malloc.h>
 
 // slalom-studio [COURSE]: the course editor. A course named on the command line is opened; a recovery
 // left by a session that did not end cleanly is offered back first.
 int main(int argc, char** argv) {
+  // Answered before QApplication, which needs a display.
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--version") == 0) {
+      std::printf("slalom-studio %s%s%s%s\n", SLALOM_VERSION, *SLALOM_GIT_REVISION ? " (git " : "", SLALOM_GIT_REVISION,
+                  *SLALOM_GIT_REVISION ? ")" : "");
+      return 0;
+    }
+  }
   // Mesa's llvmpipe allocates and frees large buffers every frame; without this glibc returns them to the
   // kernel each time and the page faults cost about as much as drawing (docs/benchmarks.md, Render).
   mallopt(M_MMAP_THRESHOLD, 128 << 20);
@@ -21,6 +33,7 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Design air slalom courses and watch the two-phase planner fly them.");
   parser.addHelpOption();
+  parser.addOption(QCommandLineOption("version", "Print the version and the git revision, then exit."));
   parser.addPositionalArgument("course", "A *.course.json file to open.", "[COURSE]");
   parser.process(app);
 

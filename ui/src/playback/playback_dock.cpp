@@ -1,5 +1,6 @@
 #include "slalom/ui/playback_dock.hpp"
 
+#include "slalom/scene/asset_dir.hpp"
 #include "slalom/scene/mesh_import.hpp"
 #include "slalom/ui/flight_overlays.hpp"
 #include "slalom/ui/playback.hpp"
@@ -84,7 +85,7 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
   connect(timer_, &QTimer::timeout, this, &PlaybackDock::tick);
 
   if (viewport_ != nullptr) {
-    const std::string mesh = SLALOM_ASSET_DIR "/meshes/aircraft.obj";
+    const std::string mesh = (scene::asset_dir(SLALOM_ASSET_DIR) / "meshes/aircraft.obj").string();
     try {
       viewport_->set_aircraft_mesh(scene::load_mesh(mesh));
     } catch (const std::exception& e) {
