@@ -6,7 +6,13 @@
 # Programs the tests run, and where each comes from (keep this list whole when a test starts another):
 #   slalom, slalom-bench      built by the project
 #   xvfb-run                  xvfb (with xauth): the GUI tests and ctest under a virtual display
-#   node                      nodejs + npm: tests/tools/node reads our glTF (gltf-validator) and KML (togeojson)
+#   node                      nodejs + npm: tests/tools/node reads our glTF (gltf-validator), KML (togeojson)
+#                             and JUnit XML (junit2json, fast-xml-parser)
+#   git                       git: the --version test compares the revision with the checkout's
+#   script                    bsdutils (Essential): the progress tests give the CLI a terminal
+#   cpack, dpkg-deb           cmake and dpkg (Essential): the installed_deb test builds and unpacks the .deb;
+#   dpkg-shlibdeps, strip     dpkg-dev and binutils (build-essential): cpack's Depends and stripping
+#   gzip                      gzip (Essential): the build compresses the man page
 #   sh, env, cmake, ctest     the base system and cmake
 set -euo pipefail
 case "${1:-}" in
