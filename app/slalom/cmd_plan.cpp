@@ -1,6 +1,7 @@
 #include "budget.hpp"
 #include "command.hpp"
 #include "course_job.hpp"
+#include "progress.hpp"
 
 #include "slalom/scene/safe_file.hpp"
 
@@ -16,7 +17,7 @@ int run_plan(std::span<const std::string_view> raw) {
   flags.insert(input_flags().begin(), input_flags().end());
   flags.insert(budget_flags().begin(), budget_flags().end());
   flags.insert("--out");
-  const Args args(raw, flags);
+  const Args args(raw, flags, progress_switches());
   const std::string course_path = args.positional_at(0, "COURSE");
   if (args.positional().size() > 1) throw UsageError{"unexpected argument '" + args.positional()[1] + "'"};
   const std::filesystem::path out_dir = args.required("--out");
@@ -32,9 +33,12 @@ int run_plan(std::span<const std::string_view> raw) {
   const BudgetGuard guard(budget, "slalom plan", outputs);
   options.cancel = guard.cancel();
 
-  const auto course = load_course_or_report(course_path, limits);
+  const auto course = load_course_or_report(course_path, std::cerr, limits);
   if (!course) return kExitBadInput;
-  const auto flown = fly_or_report(*course, course_path, options);
+
+  ProgressLine progress(args);
+  const auto flown = fly_showing_progress(*course, course_path, options, progress);
+  progress.clear();
   if (!flown) return kExitBadInput;
   if (guard.expired()) {
     std::cerr << "slalom plan: " << course_path << ": " << guard.expiry_message() << "; nothing written\n";
@@ -78,7 +82,7 @@ const bool registered = register_command({
     "unknown obstacles and replans around them (local planner, then global replan, then the emergency\n"
     "plan), and writes DIR/trajectory.csv, DIR/global_path.csv and DIR/report.json (docs/course-format.md).\n"
     "Each file is written whole or not at all, report.json last; a run that fails removes the three.\n\n"
-    + std::string(kFlightOptionsHelp) + kInputOptionsHelp + kBudgetHelp +
+    + std::string(kFlightOptionsHelp) + kInputOptionsHelp + kBudgetHelp + kProgressHelp +
     "\n"
     "exit status: 0 all gates passed, 1 not flown (no plan, or the emergency plan took over) or out of time\n"
     "or memory, 2 bad input.\n",

@@ -18,7 +18,7 @@ int run_validate(std::span<const std::string_view> raw) {
   if (args.positional().size() > 1) throw UsageError{"unexpected argument '" + args.positional()[1] + "'"};
   // The same checks plan and export make before flying: what fails here fails there.
   const scene::FlightOptions options = flight_options(args);
-  const auto course = load_course_or_report(path, file_limits(args));
+  const auto course = load_course_or_report(path, std::cerr, file_limits(args));
   if (!course) return kExitBadInput;
   const auto cost = scene::check_map_cost(*course, {options.environment.resolution, options.global.policy});
   for (const scene::Problem& p : cost) std::cerr << scene::format_problem(p, path) << "\n";

@@ -78,14 +78,15 @@ scene::FlightOptions flight_options(const Args& args) {
   return options;
 }
 
-std::optional<scene::Course> load_course_or_report(const std::string& path, const scene::FileLimits& limits) {
+std::optional<scene::Course> load_course_or_report(const std::string& path, std::ostream& err,
+                                                   const scene::FileLimits& limits) {
   set_phase("reading the course");
   const scene::CourseLoad load = scene::load_course(path, limits.course_bytes);
-  std::cerr << load.message();
+  err << load.message();
   if (!load.ok()) return std::nullopt;
   set_phase("checking the mesh and map files");
   const auto problems = scene::check_course_files(*load.course, std::filesystem::path(path).parent_path(), limits);
-  for (const scene::Problem& p : problems) std::cerr << scene::format_problem(p, path) << "\n";
+  for (const scene::Problem& p : problems) err << scene::format_problem(p, path) << "\n";
   if (scene::has_errors(problems)) return std::nullopt;
   return load.course;
 }
@@ -97,20 +98,20 @@ bool remove_earlier_outputs(std::string_view command, const std::vector<std::fil
 }
 
 std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, const std::string& course_path,
-                                                 const scene::FlightOptions& options) {
+                                                 const scene::FlightOptions& options, std::ostream& err) {
   const auto cost = scene::check_map_cost(course, {options.environment.resolution, options.global.policy});
-  for (const scene::Problem& p : cost) std::cerr << scene::format_problem(p, course_path) << "\n";
+  for (const scene::Problem& p : cost) err << scene::format_problem(p, course_path) << "\n";
   if (scene::has_errors(cost)) return std::nullopt;
   try {
     scene::FlightOptions phased = options;
     phased.on_phase = [](const char* phase) { set_phase(phase); };
     return scene::fly_course(course, std::filesystem::path(course_path).parent_path(), phased);
   } catch (const scene::MeshImportError& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    err << course_path << ": " << e.what() << "\n";
   } catch (const scene::OctomapLoadError& e) {
-    std::cerr << course_path << ": octomap.file: " << e.what() << "\n";
+    err << course_path << ": octomap.file: " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
-    std::cerr << course_path << ": " << e.what() << "\n";
+    err << course_path << ": " << e.what() << "\n";
   }
   return std::nullopt;
 }

@@ -1,5 +1,6 @@
 #include "slalom/scene/course_flight.hpp"
 
+#include "slalom/scene/course_io.hpp"
 #include "slalom/scene/course_validation.hpp"
 #include "slalom/scene/sensed_environment.hpp"
 
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <numbers>
@@ -153,6 +155,14 @@ std::string trajectory_csv(const planning::runtime::RuntimeResult& result) {
   return out;
 }
 
+std::string course_hash(const Course& course) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : serialize_course(course)) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 std::string flight_report_json(const Course& course, const CourseFlight& flight, const FlightOptions& options) {
   using nlohmann::json;
   const auto& r = flight.result;
@@ -185,6 +195,7 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
       {"reason", r.reason},
       {"failed_gate", r.failed_gate ? gate_id(*r.failed_gate) : json(nullptr)},
       {"course", course.name},
+      {"course_hash", course_hash(course)},
       {"gates_total", course.gates.size()},
       {"gates_passed", r.gates_passed.size()},
       {"replans", r.replans},

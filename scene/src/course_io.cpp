@@ -168,8 +168,8 @@ Json fields_json(const std::array<fields::Field<T>, N>& table, const T& value) {
 
 constexpr std::array<std::string_view, 2> kObstacleExtra{"type", "known"};
 // The root's members that are not plain fields of Course.
-constexpr std::array<std::string_view, 9> kRootExtra{"format", "version", "world", "aircraft", "start",
-                                                     "gates", "obstacles", "octomap", "home"};
+constexpr std::array<std::string_view, 10> kRootExtra{"format", "version", "world", "aircraft", "start",
+                                                      "gates", "obstacles", "octomap", "home", "expect"};
 
 void read_obstacle(Reader& r, const Json& o, const std::string& f, Obstacle& out) {
   std::string type;
@@ -221,6 +221,15 @@ void read_course(Reader& r, const Json& root, Course& c) {
   });
   if (const Json* m = r.object(root, "", "octomap", false)) read_fields(r, *m, "octomap", fields::kOctomap, c.octomap.emplace());
   if (const Json* h = r.object(root, "", "home", false)) read_fields(r, *h, "home", fields::kHome, c.home.emplace());
+  // Optional numbers, which the field tables do not hold.
+  if (const Json* e = r.object(root, "", "expect", false)) {
+    for (auto [key, out] : {std::pair{"max_replans", &c.expect.max_replans}, std::pair{"max_flight_time_s", &c.expect.max_flight_time_s}}) {
+      double v = 0;
+      if (const Json* j = r.member(*e, "expect", key, false); j && r.number_value(*j, join("expect", key), v)) *out = v;
+    }
+    for (const auto& [key, value] : e->items())
+      if (key != "max_replans" && key != "max_flight_time_s") r.warning(join("expect", key), "unknown field, ignored");
+  }
   read_fields(r, root, "", fields::kCourse, c, kRootExtra);  // last: the root's unknown fields after the rest
 }
 
@@ -361,6 +370,8 @@ Json course_json(const Course& c) {
   }
   if (c.octomap) root["octomap"] = fields_json(fields::kOctomap, *c.octomap);
   if (c.home) root["home"] = fields_json(fields::kHome, *c.home);
+  if (c.expect.max_replans) root["expect"]["max_replans"] = *c.expect.max_replans;
+  if (c.expect.max_flight_time_s) root["expect"]["max_flight_time_s"] = *c.expect.max_flight_time_s;
   return root;
 }
 

@@ -288,6 +288,11 @@ std::vector<Problem> validate(const Course& c) {
     check.error("aircraft.sensor_range", format_number(a.sensor_range) + " m is more than the world's diagonal (" +
                                              format_number(diagonal) + " m)");
 
+  if (const auto& n = c.expect.max_replans; n && !(*n >= 0.0 && *n == std::floor(*n)))
+    check.error("expect.max_replans", format_number(*n) + " must be a whole number, 0 or more");
+  if (const auto& t = c.expect.max_flight_time_s; t && !(*t > 0.0))
+    check.error("expect.max_flight_time_s", format_number(*t) + " must be greater than 0");
+
   check_point(check, c, "start.position", c.start.position, "start", start_ref);
   if (!(std::abs(c.start.pitch_deg) <= a.max_climb_deg))
     check.error("start.pitch_deg", format_number(c.start.pitch_deg) + " is steeper than aircraft.max_climb_deg " +

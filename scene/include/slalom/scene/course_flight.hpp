@@ -64,6 +64,10 @@ std::vector<planning::AircraftState> flown_states(const CourseFlight& flight);
 // start -> G1" (the leg from the last gate it got past to the next). Empty for a found route.
 std::string global_search_failure(const Course& course, const planning::GlobalPlanResult& search);
 
+// Identifies the course a report was made from (report.json's course_hash): FNV-1a 64 of the course as
+// serialize_course() writes it, in hex. Formatting and field order of the file do not change it.
+std::string course_hash(const Course& course);
+
 // The files of course-format.md.
 std::string trajectory_csv(const planning::runtime::RuntimeResult& result);
 std::string flight_report_json(const Course& course, const CourseFlight& flight, const FlightOptions& options);
