@@ -33,7 +33,9 @@ slalom_library_tests(planning slalom_planning slalom_ompl_reference)
 slalom_library_tests(scene slalom_scene)
 slalom_library_tests(app slalom_scene)
 if(SLALOM_BUILD_UI)
-  slalom_library_tests(ui slalom_ui)
+  # QtTest's key clicks go through the shortcut map, as a user's keys do (undo from any widget).
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  slalom_library_tests(ui slalom_ui Qt6::Test)
   add_subdirectory(bench)
 endif()
 

@@ -1,10 +1,66 @@
 #include "slalom/ui/editor/flight_plan_job.hpp"
 #include "slalom/ui/editor/main_window.hpp"
+#include "slalom/ui/playback/playback_dock.hpp"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QPixmap>
+#include <QSettings>
+#include <QThread>
 
+#include <cstdio>
 #include <malloc.h>
+
+namespace {
+
+// Pumps events for `ms` milliseconds (the playback's timer, the view's frames).
+void pump(int ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+}
+
+// --screenshot: the window as a user sees it, at --size, with --dock opened (docs/images, README).
+int screenshot(slalom::ui::MainWindow& window, const QString& file, const QString& size, const QString& dock) {
+  const QStringList wh = size.split('x');
+  if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
+    std::fprintf(stderr, "slalom-studio: --size: expected WIDTHxHEIGHT, got '%s'\n", qPrintable(size));
+    return 2;
+  }
+  window.resize(wh[0].toInt(), wh[1].toInt());
+  pump(300);
+  const QString action = dock == "global"      ? "debug_global_search"
+                         : dock == "local"     ? "debug_local_search"
+                         : dock == "inspector" ? "inspect_lattice"
+                         : dock == "playback"  ? "fly_and_play_back"
+                         : dock == "plan"      ? "plan"
+                                               : QString();
+  if (!dock.isEmpty() && action.isEmpty()) {
+    std::fprintf(stderr, "slalom-studio: --dock: one of global, local, inspector, playback, plan\n");
+    return 2;
+  }
+  if (!action.isEmpty()) window.findChild<QAction*>(action)->trigger();
+  if (dock == "playback") {
+    window.playback().set_speed(20);
+    pump(15000);
+    window.playback().set_playing(false);
+  } else if (dock == "plan") {
+    while (window.plan_worker().running()) pump(100);
+  }
+  pump(800);
+  if (!window.grab().save(file)) {
+    std::fprintf(stderr, "slalom-studio: cannot write '%s'\n", qPrintable(file));
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
 
 // slalom-studio [COURSE]: the course editor. A course named on the command line is opened; a recovery
 // left by a session that did not end cleanly is offered back first.
@@ -22,13 +78,20 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("Design air slalom courses and watch the two-phase planner fly them.");
   parser.addHelpOption();
   parser.addPositionalArgument("course", "A *.course.json file to open.", "[COURSE]");
+  const QCommandLineOption shot("screenshot", "Write the window to FILE (PNG) and quit.", "FILE");
+  const QCommandLineOption size("size", "With --screenshot: the window's size.", "WxH", "1600x1000");
+  const QCommandLineOption dock("dock", "With --screenshot: open global, local, inspector, playback or plan.", "NAME");
+  parser.addOptions({shot, size, dock});
   parser.process(app);
 
+  // A screenshot leaves the user's settings (window layout, recent files) alone.
+  if (parser.isSet(shot)) QApplication::setApplicationName("slalom-studio-screenshot");
+  if (parser.isSet(shot)) QSettings().clear();
   slalom::ui::MainWindow window;
   window.set_plan_job(slalom::ui::flight_plan_job());
   window.show();
-  if (!window.offer_recovery() && !parser.positionalArguments().isEmpty()) {
-    window.open_file(parser.positionalArguments().front());
-  }
+  const bool recovered = !parser.isSet(shot) && window.offer_recovery();
+  if (!recovered && !parser.positionalArguments().isEmpty()) window.open_file(parser.positionalArguments().front());
+  if (parser.isSet(shot)) return screenshot(window, parser.value(shot), parser.value(size), parser.value(dock));
   return app.exec();
 }

@@ -8,6 +8,8 @@
 #include <QBarSeries>
 #include <QBarSet>
 #include <QChart>
+#include <QLineSeries>
+#include <QLogValueAxis>
 #include <QTableWidget>
 
 #include <gtest/gtest.h>
@@ -99,6 +101,17 @@ TEST(DebuggerSearchDock, CompareFillsTableOne) {
   ASSERT_EQ(bars->barSets().size(), 2);
   EXPECT_EQ(bars->barSets()[0]->count(), 4);
   EXPECT_DOUBLE_EQ(bars->barSets()[0]->at(0), static_cast<double>(rows[0].expanded));
+  // Counts on a log axis (revisits are orders of magnitude fewer than expansions), whole-number ticks,
+  // and three colours apart.
+  const auto left = dock.debugger.chart()->chart()->axes(Qt::Vertical, series[0]);
+  ASSERT_EQ(left.size(), 1);
+  const auto* log_axis = qobject_cast<QLogValueAxis*>(left[0]);
+  ASSERT_NE(log_axis, nullptr);
+  EXPECT_EQ(log_axis->labelFormat(), "%.0f");
+  const auto* time = qobject_cast<QLineSeries*>(series[1]);
+  ASSERT_NE(time, nullptr);
+  EXPECT_NE(time->pen().color(), bars->barSets()[1]->color());
+  EXPECT_NE(bars->barSets()[0]->color(), bars->barSets()[1]->color());
   // The admissible heuristics find the same (optimal) cost.
   EXPECT_EQ(table->item(0, 4)->text(), table->item(2, 4)->text());
   EXPECT_EQ(table->item(0, 4)->text(), table->item(3, 4)->text());

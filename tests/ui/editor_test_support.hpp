@@ -57,6 +57,9 @@ struct Answers {
   bool restore = true;
   QString open_name;
   QString save_name;
+  QString open_start, save_start;  // where the last dialog opened
+  OutOfDateExportChoice out_of_date = OutOfDateExportChoice::cancel;
+  int out_of_date_asked = 0;
   int unsaved_asked = 0;
   int restore_asked = 0;
   QStringList errors;  // "title: message"
@@ -73,8 +76,18 @@ inline EditorPrompts answered_by(const std::shared_ptr<Answers>& a) {
     return a->restore;
   };
   p.show_error = [a](QWidget*, const QString& title, const QString& message) { a->errors << title + ": " + message; };
-  p.open_file_name = [a](QWidget*, const QString&, const QString&) { return a->open_name; };
-  p.save_file_name = [a](QWidget*, const QString&, const QString&) { return a->save_name; };
+  p.open_file_name = [a](QWidget*, const QString&, const QString&, const QString& start) {
+    a->open_start = start;
+    return a->open_name;
+  };
+  p.save_file_name = [a](QWidget*, const QString&, const QString&, const QString& start) {
+    a->save_start = start;
+    return a->save_name;
+  };
+  p.out_of_date_export = [a](QWidget*, const QString&) {
+    ++a->out_of_date_asked;
+    return a->out_of_date;
+  };
   return p;
 }
 

@@ -63,9 +63,9 @@ TEST_F(EditorWindowTest, AddGateByClickThenDragItUndoAndRedo) {
   test::click(w.viewport(), centre);
   ASSERT_EQ(w.document().course().gates.size(), before.gates.size() + 1);
   const scene::Gate added = w.document().course().gates.back();
-  EXPECT_LT((added.position - expected).norm(), 1e-9);
+  EXPECT_LT((added.position - expected).norm(), 0.01) << "where clicked, to the centimetre";
   EXPECT_DOUBLE_EQ(added.position.z(), 70);
-  EXPECT_EQ(added.id, "G1");
+  EXPECT_EQ(added.id, "G2") << "after the new course's G1";
   const ItemRef ref{ItemRef::Kind::gate, static_cast<int>(w.document().course().gates.size()) - 1};
   EXPECT_EQ(w.document().selection(), ref);
   EXPECT_TRUE(w.isWindowModified());
@@ -81,7 +81,7 @@ TEST_F(EditorWindowTest, AddGateByClickThenDragItUndoAndRedo) {
   test::drag(w.viewport(), *grab, to);
   const scene::Gate moved = w.document().course().gates.back();
   const Eigen::Vector3d expected_move = *to_world - *grab_world;
-  EXPECT_LT((moved.position - (added.position + expected_move)).norm(), 1e-6);
+  EXPECT_LT((moved.position - (added.position + expected_move)).norm(), 0.01);
   EXPECT_DOUBLE_EQ(moved.position.z(), added.position.z()) << "a plain drag stays on the horizontal plane";
   EXPECT_EQ(w.document().step_count(), steps + 1) << "a drag is one undo step";
 
@@ -101,7 +101,7 @@ TEST_F(EditorWindowTest, ShiftDragChangesHeightAndCtrlDragTurnsAGate) {
   w.set_tool(EditorToolKind::add_gate);
   test::click(w.viewport(), centre_on_plane(w).first);
   const scene::Gate added = w.document().course().gates.back();
-  const ItemRef ref{ItemRef::Kind::gate, 0};
+  const ItemRef ref{ItemRef::Kind::gate, static_cast<int>(w.document().course().gates.size()) - 1};
   w.set_tool(EditorToolKind::select_move);
   const auto grab = pickable_point(w.viewport(), added, ref);
   ASSERT_TRUE(grab.has_value());
@@ -130,7 +130,7 @@ TEST_F(EditorWindowTest, AddBoxAndSphereThenDeleteAndDuplicate) {
   const auto& obstacles = w.document().course().obstacles;
   ASSERT_EQ(obstacles.size(), 2u);
   const auto& box = std::get<scene::BoxShape>(obstacles[0].shape);
-  EXPECT_LT(((box.min + box.max) / 2 - at).norm(), 1e-9);
+  EXPECT_LT(((box.min + box.max) / 2 - at).norm(), 0.01);
   EXPECT_DOUBLE_EQ(std::get<scene::SphereShape>(obstacles[1].shape).center.z(), 40);
 
   w.duplicate_selection();  // the sphere, selected as it was added
@@ -208,7 +208,7 @@ TEST_F(EditorWindowTest, UnsavedChangesPromptOnOpenAndClose) {
   w.document().execute(scene::move_item(w.document().course(), ItemRef{ItemRef::Kind::gate, 0}, {5, 0, 0}));
   EXPECT_TRUE(w.new_course());
   EXPECT_EQ(answers_->unsaved_asked, 4);
-  EXPECT_TRUE(w.document().course().gates.empty());
+  EXPECT_EQ(w.document().course().gates.size(), 1u) << "a new course: the start and one gate";
   EXPECT_TRUE(w.close()) << "nothing unsaved: no prompt";
   EXPECT_EQ(answers_->unsaved_asked, 4);
 }

@@ -80,13 +80,20 @@ TEST(PlaybackDock, TheInjectToolDropsAnObstacleWhereTheUserClicks) {
   v.viewport.set_view(ViewPreset::top);
   QCoreApplication::processEvents();
   const Eigen::Vector3d target(300, 150, 60);  // at the aircraft's height: the tool drops it there
+  // Unless the flight path passes within a few pixels: then it lands on the path (PlaybackDock::injection_point).
+  const auto expected = v.dock.injection_point(v.viewport, *v.viewport.project(target));
+  ASSERT_TRUE(expected.has_value());
   ASSERT_TRUE(test::press_at(v.viewport, target));
   v.dock.set_speed(5);
   v.dock.set_playing(true);
   ASSERT_TRUE(test::wait_until([&] { return v.dock.snapshot() && v.dock.snapshot()->injected.size() == 1; }, 60'000));
   const auto* sphere = std::get_if<scene::SphereShape>(&v.dock.snapshot()->injected[0].shape);
   ASSERT_TRUE(sphere);
-  EXPECT_LT((sphere->center - target).norm(), 1.0);
+  EXPECT_LT((sphere->center - *expected).norm(), 1e-6);
+  const auto drawn_at = v.viewport.project(sphere->center);
+  ASSERT_TRUE(drawn_at.has_value());
+  const auto clicked = *v.viewport.project(target);
+  EXPECT_LT(std::hypot(drawn_at->x() - clicked.x(), drawn_at->y() - clicked.y()), 25.0) << "under the cursor";
   EXPECT_DOUBLE_EQ(sphere->radius, 15.0);
   v.dock.set_inject_tool(false);
 }

@@ -57,9 +57,10 @@ TEST(RenderScene, OctomapLeavesBecomeVoxels) {
   const RenderScene scene = make_render_scene(c, kAssets);
   ASSERT_TRUE(scene.problems.empty()) << scene.problems[0];
   ASSERT_GT(scene.voxels.size(), 1000u);
+  // The map's own leaves, as octovis draws them: 8 cm or a pruned multiple of it, wherever the map is.
   for (const Voxel& v : scene.voxels) {
-    EXPECT_NEAR(v.size, 0.08f, 1e-4f);
-    EXPECT_TRUE(c.world.contains(v.center.cast<double>()));
+    const double k = std::log2(v.size / 0.08);
+    EXPECT_NEAR(k, std::round(k), 1e-3) << v.size;
   }
 }
 

@@ -87,7 +87,8 @@ Overlays LatticeInspector::overlays(const CostSlice* slice, int neighbourhood) c
     for (int y = 0; y < 2; ++y) o.polylines.push_back({{corner(x, y, 0), corner(x, y, 1)}, kCellBoxRgba});
   char text[96];
   std::snprintf(text, sizeof text, "SX=%.1f SZ=%.1f", size.x(), size.z());
-  o.labels.push_back({hi, text, kCellBoxRgba});
+  // Above the box and the connections drawn from it (they reach one cell up), clear of the dense lines.
+  o.labels.push_back({hi + Eigen::Vector3f(0.0f, 0.0f, 1.6f * static_cast<float>(size.z())), text, kCellBoxRgba});
 
   // The lattice connections around the cell, faint; then the 26 directions from it.
   const Eigen::Vector3i n = Eigen::Vector3i::Constant(neighbourhood);

@@ -7,12 +7,15 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFont>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QPixmap>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace slalom::ui {
@@ -43,6 +46,33 @@ QImage cost_slice_image(const CostSlice& slice, int cell_px) {
       for (int y = y0; y < y0 + cell_px; ++y)
         for (int x = x0; x < x0 + cell_px; ++x) image.setPixelColor(x, y, colour);
     }
+  return image;
+}
+
+QImage cost_legend_image(double max_cost_m, int width_px) {
+  constexpr int kBarPx = 12, kTextPx = 16;
+  const int ramp_px = std::max(16, width_px - 90);
+  QImage image(width_px, kBarPx + kTextPx, QImage::Format_RGB32);
+  image.fill(QColor(40, 40, 44));
+  for (int x = 0; x < ramp_px; ++x) {
+    const Eigen::Vector4f h = heat_colour(static_cast<float>(x) / static_cast<float>(ramp_px - 1));
+    for (int y = 0; y < kBarPx; ++y) image.setPixelColor(x, y, QColor::fromRgbF(h[0], h[1], h[2]));
+  }
+  const QColor unreachable(60, 60, 64);  // as in cost_slice_image
+  for (int x = ramp_px + 8; x < ramp_px + 20 && x < width_px; ++x)
+    for (int y = 0; y < kBarPx; ++y) image.setPixelColor(x, y, unreachable);
+  QPainter painter(&image);
+  painter.setPen(Qt::white);
+  QFont font = painter.font();
+  font.setPixelSize(11);
+  painter.setFont(font);
+  const int text_y = kBarPx + kTextPx - 3;
+  painter.drawText(0, text_y, "0 m");
+  const QString middle = QString("%1 m").arg(max_cost_m / 2, 0, 'f', 0);
+  painter.drawText(ramp_px / 2 - painter.fontMetrics().horizontalAdvance(middle) / 2, text_y, middle);
+  const QString top = QString("%1 m").arg(max_cost_m, 0, 'f', 0);
+  painter.drawText(ramp_px - painter.fontMetrics().horizontalAdvance(top), text_y, top);
+  painter.drawText(ramp_px + 8, text_y, "none");
   return image;
 }
 
@@ -78,6 +108,8 @@ LatticeInspectorDock::LatticeInspectorDock(ShowOverlays show, QWidget* parent)
   info_->setWordWrap(true);
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   image_ = new QLabel;
+  legend_ = new QLabel;
+  legend_->setObjectName("slice_legend");
 
   auto* top = new QHBoxLayout;
   top->addWidget(policy_box_);
@@ -93,6 +125,7 @@ LatticeInspectorDock::LatticeInspectorDock(ShowOverlays show, QWidget* parent)
   layout->addLayout(slice_row);
   layout->addWidget(info_);
   layout->addWidget(image_);
+  layout->addWidget(legend_);
 
   connect(policy_box_, &QComboBox::currentIndexChanged, this, [this](int i) { set_policy(kPolicies[std::max(0, i)]); });
   connect(parent_box_, &QComboBox::currentIndexChanged, this,
@@ -180,12 +213,20 @@ void LatticeInspectorDock::refresh() {
     }
     heat_map_ = cost_slice_image(*slice_, 16);
     image_->setPixmap(QPixmap::fromImage(heat_map_));
+    image_->setMinimumSize(heat_map_.size());  // an image is not squeezed like a status text
     image_->setToolTip(tr("cost-to-go from the cell with parent %1, cheapest arrival; blue 0 ... red %2 m")
                            .arg(direction_name(inspector_->parent()))
                            .arg(slice_->max_finite, 0, 'f', 1));
+    const QImage legend = cost_legend_image(slice_->max_finite, 256);
+    legend_->setPixmap(QPixmap::fromImage(legend));
+    legend_->setMinimumSize(legend.size());
+    legend_->setToolTip(tr("Heat map colours: cost-to-go in metres; black: unreachable"));
   } else {
     heat_map_ = {};
     image_->clear();
+    legend_->clear();
+    image_->setMinimumSize(0, 0);
+    legend_->setMinimumSize(0, 0);
   }
   if (show_) show_(inspector_->overlays(slice_ ? &*slice_ : nullptr));
 }

@@ -4,6 +4,7 @@
 #include "slalom/ui/debugger/search_controls.hpp"
 #include "slalom/ui/debugger/table_one_chart.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -11,6 +12,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -49,6 +51,17 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   for (const GlobalHeuristicKind k : kHeuristics) heuristic_box_->addItem(QString::fromUtf8(to_string(k).data()));
   colour_box_ = new QComboBox;
   for (const TraceColourBy c : kColours) colour_box_->addItem(QString("colour by ") + to_string(c).data());
+  tree_box_ = new QCheckBox(tr("Tree"));
+  tree_box_->setObjectName("global_tree");
+  tree_box_->setToolTip(tr("Draw the search tree: a segment from every seen node to its parent"));
+  chart_fold_ = new QToolButton;
+  chart_fold_->setObjectName("fold_chart");
+  chart_fold_->setText(tr("Table I chart"));
+  chart_fold_->setCheckable(true);
+  chart_fold_->setChecked(true);
+  chart_fold_->setArrowType(Qt::DownArrow);
+  chart_fold_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  chart_fold_->setAutoRaise(true);
   auto* search_button = new QPushButton(tr("Search"));
   auto* compare_button = new QPushButton(tr("Compare"));
   controls_ = new SearchControls(100, 200);
@@ -70,17 +83,27 @@ SearchDebugger::SearchDebugger(ShowOverlays show, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
   layout->addWidget(controls_);
-  layout->addWidget(colour_box_);
+  auto* drawing = new QHBoxLayout;
+  drawing->addWidget(colour_box_, 1);
+  drawing->addWidget(tree_box_);
+  layout->addLayout(drawing);
   layout->addWidget(legend_);
   layout->addWidget(status_);
   layout->addWidget(node_);
   layout->addWidget(table_);
+  layout->addWidget(chart_fold_);
   layout->addWidget(chart_);
 
   connect(search_button, &QPushButton::clicked, this, [this] { search(); });
   connect(compare_button, &QPushButton::clicked, this, &SearchDebugger::compare);
   connect(controls_, &SearchControls::moved, this, [this] { refresh(); });
   connect(colour_box_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
+  connect(tree_box_, &QCheckBox::toggled, this, [this] { refresh(); });
+  // The chart folds away so a small screen keeps room for the table and the view.
+  connect(chart_fold_, &QToolButton::toggled, this, [this](bool open) {
+    chart_->setVisible(open);
+    chart_fold_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+  });
   refresh();
 }
 
@@ -150,7 +173,7 @@ QString SearchDebugger::node_text() const { return node_->text(); }
 void SearchDebugger::refresh() {
   const TraceColourBy by = kColours[std::max(0, colour_box_->currentIndex())];
   legend_->setText(tr("Points: blue = low %1 ... red = high %1; open opaque, closed faded; magenta tick = re-opened; "
-                      "yellow = path; * = current node.")
+                      "white line = path; * = current node.")
                        .arg(to_string(by).data()));
   if (!player_) {
     node_->clear();
@@ -191,7 +214,7 @@ void SearchDebugger::refresh() {
                        .arg(static_cast<double>(s.g + s.h), 0, 'f', 1)
                        .arg(s.parent == TracePlayer::kNoNode ? tr("none") : QString::number(s.parent)));
   }
-  if (show_) show_(trace_overlays(*player_, positions_, {by, true, false}));
+  if (show_) show_(trace_overlays(*player_, positions_, {by, true, tree_box_->isChecked()}));
 }
 
 }  // namespace slalom::ui

@@ -90,7 +90,7 @@ Overlays trace_overlays(const TracePlayer& player, std::span<const Eigen::Vector
     o.labels.push_back({positions[current], text, {1, 1, 1, 1}});
   }
   if (!player.path().empty()) {
-    Polyline path{{}, {1.0f, 0.9f, 0.1f, 1.0f}};
+    Polyline path{{}, {1.0f, 1.0f, 1.0f, 1.0f}};  // white: apart from every heat colour of the points
     for (const std::uint32_t i : player.path())
       if (i < n) path.points.push_back(positions[i]);
     o.polylines.push_back(std::move(path));

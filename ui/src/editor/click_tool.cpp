@@ -9,4 +9,9 @@ bool ClickTool::mouse_press(Viewport& view, QMouseEvent* event) {
   return click_(view, event->position());
 }
 
+bool ClickTool::mouse_move(Viewport& view, QMouseEvent* event) {
+  if (hover_ && event->buttons() == Qt::NoButton) hover_(view, event->position());
+  return false;  // the camera still gets drags
+}
+
 }  // namespace slalom::ui

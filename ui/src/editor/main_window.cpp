@@ -1,6 +1,7 @@
 #include "slalom/ui/editor/main_window.hpp"
 
 #include "slalom/scene/course_io.hpp"
+#include "slalom/scene/document_paths.hpp"
 #include "slalom/scene/mesh_import.hpp"
 #include "slalom/scene/octomap_io.hpp"
 #include "slalom/ui/editor/autosave.hpp"
@@ -16,6 +17,7 @@
 #include "slalom/ui/editor/undo_adapter.hpp"
 #include "slalom/ui/render/viewport.hpp"
 
+#include <QAbstractSpinBox>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -24,15 +26,23 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QRegularExpression>
+#include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <utility>
@@ -42,27 +52,41 @@ namespace {
 
 constexpr int kMaxRecentFiles = 8;
 constexpr const char* kCourseFilter = "Slalom courses (*.course.json *.json);;All files (*)";
-// The formats of `slalom export` (docs/file-formats.md), with their file dialog filters.
-constexpr std::pair<scene::ExportFormat, const char*> kExportFormats[] = {
-    {scene::ExportFormat::qgc_plan, "QGroundControl plan (*.plan)"},
-    {scene::ExportFormat::wpl, "QGC WPL 110 (*.waypoints *.txt)"},
-    {scene::ExportFormat::kml, "KML (*.kml)"},
-    {scene::ExportFormat::csv, "CSV (*.csv)"},
-    {scene::ExportFormat::gltf, "glTF binary (*.glb);;glTF (*.gltf)"}};
+// The formats of `slalom export` (docs/file-formats.md), with their file dialog filters and the
+// extension of the suggested file name.
+struct ExportFormatUi {
+  scene::ExportFormat format;
+  const char* filter;
+  const char* extension;
+};
+constexpr ExportFormatUi kExportFormats[] = {
+    {scene::ExportFormat::qgc_plan, "QGroundControl plan (*.plan)", "plan"},
+    {scene::ExportFormat::wpl, "QGC WPL 110 (*.waypoints *.txt)", "waypoints"},
+    {scene::ExportFormat::kml, "KML (*.kml)", "kml"},
+    {scene::ExportFormat::csv, "CSV (*.csv)", "csv"},
+    {scene::ExportFormat::gltf, "glTF binary (*.glb);;glTF (*.gltf)", "glb"}};
 
-QString export_tool_tip(bool flown) {
-  return flown ? QObject::tr("The last plan's flown path") : QObject::tr("Plan the course first: the mission follows the flown path");
-}
-
+// A new course is ready to fly: a start and one gate ahead of it.
 scene::Course new_course_value() {
   scene::Course c;
   c.name = "untitled";
   c.world = {{0, 0, 0}, {660, 660, 300}};
   c.start = {{40, 40, 60}, 0, 0};
+  c.gates.push_back({"G1", {200, 40, 60}, 0, 0, 8});
   return c;
 }
 
-bool is_relative(const std::string& path) { return !path.empty() && std::filesystem::path(path).is_relative(); }
+// Shown in front of its tab group, given 30 % of the width (the right column) or a quarter of the
+// height (below): the 3D view keeps the most room either way.
+void open_dock(QMainWindow& window, QDockWidget* dock) {
+  dock->show();
+  dock->raise();
+  if (window.dockWidgetArea(dock) == Qt::RightDockWidgetArea) {
+    window.resizeDocks({dock}, {window.width() * 3 / 10}, Qt::Horizontal);
+  } else if (window.dockWidgetArea(dock) == Qt::BottomDockWidgetArea) {
+    window.resizeDocks({dock}, {window.height() / 4}, Qt::Vertical);
+  }
+}
 
 }  // namespace
 
@@ -86,11 +110,21 @@ EditorPrompts EditorPrompts::dialogs() {
   p.show_error = [](QWidget* parent, const QString& title, const QString& message) {
     QMessageBox::critical(parent, title, message);
   };
-  p.open_file_name = [](QWidget* parent, const QString& caption, const QString& filter) {
-    return QFileDialog::getOpenFileName(parent, caption, {}, filter);
+  p.open_file_name = [](QWidget* parent, const QString& caption, const QString& filter, const QString& start) {
+    return QFileDialog::getOpenFileName(parent, caption, start, filter);
   };
-  p.save_file_name = [](QWidget* parent, const QString& caption, const QString& filter) {
-    return QFileDialog::getSaveFileName(parent, caption, {}, filter);
+  p.save_file_name = [](QWidget* parent, const QString& caption, const QString& filter, const QString& start) {
+    return QFileDialog::getSaveFileName(parent, caption, start, filter);
+  };
+  p.out_of_date_export = [](QWidget* parent, const QString& message) {
+    QMessageBox box(QMessageBox::Question, QObject::tr("Plan out of date"), message, QMessageBox::Cancel, parent);
+    auto* again = box.addButton(QObject::tr("Plan Again and Export"), QMessageBox::AcceptRole);
+    auto* old = box.addButton(QObject::tr("Export the Old Plan"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(again);
+    box.exec();
+    return box.clickedButton() == again ? OutOfDateExportChoice::plan_again
+           : box.clickedButton() == old ? OutOfDateExportChoice::export_old_plan
+                                        : OutOfDateExportChoice::cancel;
   };
   return p;
 }
@@ -99,6 +133,7 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
     : QMainWindow(parent),
       options_(std::move(options)),
       document_(new_course_value()),
+      plan_(document_),
       undo_(std::make_unique<UndoAdapter>(document_)),
       viewport_(new Viewport(this)),
       plan_worker_(new PlanWorker(this)) {
@@ -110,14 +145,21 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
   viewport_->set_course(&document_.course());
 
   const auto height = [this] { return working_height(); };
-  select_tool_ = std::make_unique<SelectMoveTool>(document_);
-  gate_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::gate, height, new_gate_at);
-  box_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::obstacle, height, new_box_at);
-  sphere_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::obstacle, height, new_sphere_at);
+  const auto snap = [this] { return this->snap(); };
+  select_tool_ = std::make_unique<SelectMoveTool>(document_, snap);
+  gate_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::gate, height, new_gate_at, snap);
+  box_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::obstacle, height, new_box_at, snap);
+  sphere_tool_ = std::make_unique<AddTool>(document_, scene::ItemRef::Kind::obstacle, height, new_sphere_at, snap);
 
   build_docks();
-  build_actions();
+  build_file_menu();
+  build_edit_menu();
+  build_view_menu();
+  build_plan_menu();
+  build_tools();
   set_tool(EditorToolKind::select_move);
+  // Undo and redo reach the window's actions from any widget but a text field being edited.
+  qApp->installEventFilter(this);
 
   autosave_ = new Autosave(document_, options_.recovery_dir, options_.autosave_interval_ms, this);
   connect(autosave_, &Autosave::write_failed, this,
@@ -128,6 +170,10 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
     plan_stage_->setText(stage);
   });
   connect(plan_worker_, &PlanWorker::finished, this, &MainWindow::plan_finished);
+  connect(viewport_, &Viewport::scene_problems_changed, this, [this] {
+    problems_panel_->set_file_problems(viewport_->scene_problems());
+  });
+  problems_panel_->set_file_problems(viewport_->scene_problems());
 
   on_change_ = document_.changed().subscribe([this](const scene::Change&) {
     viewport_->course_changed();
@@ -141,15 +187,20 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
     viewport_->set_selection(item);
     update_actions();
   });
+  on_plan_state_ = plan_.state_changed().subscribe([this](const scene::PlanState&) { plan_state_changed(); });
 
-  QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  layout_timer_ = new QTimer(this);
+  layout_timer_->setSingleShot(true);
+  layout_timer_->setInterval(500);
+  connect(layout_timer_, &QTimer::timeout, this, &MainWindow::save_layout);
+  place_window();
   update_title();
   update_actions();
+  plan_state_changed();
 }
 
 MainWindow::~MainWindow() {
+  qApp->removeEventFilter(this);
   // Child widgets hold references to the document, a member: they go first, while it is alive.
   viewport_->set_tool(nullptr);
   plan_worker_->cancel();
@@ -157,91 +208,172 @@ MainWindow::~MainWindow() {
   delete autosave_;
 }
 
-void MainWindow::build_docks() {
-  const auto dock = [this](QWidget* content, const QString& title, const char* name, Qt::DockWidgetArea area) {
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(name);
+// One helper for every dock: named for saveState, tabbed with `tab_with` so the 3D view keeps its room,
+// and wrapped in a scroll area when its content is taller than a small screen allows.
+QDockWidget* MainWindow::add_dock(QWidget* content, const QString& title, const char* name, Qt::DockWidgetArea area,
+                                  QDockWidget* tab_with, bool scroll) {
+  auto* d = new QDockWidget(title, this);
+  d->setObjectName(name);
+  // A label's text never widens its dock: status lines wrap instead, so buttons stay under the cursor.
+  for (auto* label : content->findChildren<QLabel*>()) {
+    label->setSizePolicy(QSizePolicy::Ignored, label->sizePolicy().verticalPolicy());
+    label->setWordWrap(true);
+  }
+  if (scroll) {
+    auto* area_widget = new QScrollArea;
+    area_widget->setWidgetResizable(true);
+    area_widget->setFrameShape(QFrame::NoFrame);
+    area_widget->setWidget(content);
+    d->setWidget(area_widget);
+  } else {
     d->setWidget(content);
-    addDockWidget(area, d);
-    return d;
-  };
+  }
+  addDockWidget(area, d);
+  if (tab_with != nullptr) tabifyDockWidget(tab_with, d);
+  return d;
+}
+
+void MainWindow::build_docks() {
+  setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
   property_panel_ = new PropertyPanel(document_);
   gate_list_ = new GateList(document_);
   problems_panel_ = new ProblemsPanel(document_);
-  dock(property_panel_, tr("Properties"), "properties_dock", Qt::RightDockWidgetArea);
-  dock(gate_list_, tr("Gates"), "gates_dock", Qt::RightDockWidgetArea);
-  dock(problems_panel_, tr("Problems"), "problems_dock", Qt::BottomDockWidgetArea);
+  properties_dock_ = add_dock(property_panel_, tr("Properties"), "properties_dock", Qt::RightDockWidgetArea);
+  // One tab group on the right: a debugger opened there gets the whole column, not a sliver above Gates.
+  add_dock(gate_list_, tr("Gates"), "gates_dock", Qt::RightDockWidgetArea, properties_dock_);
+  problems_dock_ = add_dock(problems_panel_, tr("Problems"), "problems_dock", Qt::BottomDockWidgetArea);
   connect(problems_panel_, &ProblemsPanel::highlighted, this,
           [this](const std::vector<scene::ItemRef>& items) { viewport_->set_highlighted(items); });
   viewport_->set_highlighted({});
 
+  // The debuggers tab with Properties on the right; the playback (a wide timeline) with Problems below.
+  // Made hidden, so View lists them from the start; Plan's actions fill and show them.
+  const auto show = [this](Overlays o) { show_tool_overlays(std::move(o)); };
+  search_debugger_ = new SearchDebugger(show);
+  local_debugger_ = new LocalSearchDebugger(show);
+  lattice_inspector_ = new LatticeInspectorDock(show);
+  playback_ = new PlaybackDock(viewport_, [this] { restore_tool(); });
+  struct Tool {
+    QWidget* content;
+    QString title;
+    const char* name;
+  };
+  for (const Tool& t : {Tool{search_debugger_, tr("Global Search Debugger"), "search_debugger_dock"},
+                        Tool{local_debugger_, tr("Local Search Debugger"), "local_search_debugger_dock"},
+                        Tool{lattice_inspector_, tr("Lattice Inspector"), "lattice_inspector_dock"}}) {
+    add_dock(t.content, t.title, t.name, Qt::RightDockWidgetArea, properties_dock_, true)->hide();
+  }
+  playback_dock_ = add_dock(playback_, tr("Playback"), "playback_dock", Qt::BottomDockWidgetArea, problems_dock_, true);
+  playback_dock_->hide();
+  properties_dock_->raise();
+  problems_dock_->raise();
+  // A pick tool belongs to its open dock; the playback's drawing goes with its dock.
+  for (const char* name : {"local_search_debugger_dock", "lattice_inspector_dock"}) {
+    connect(findChild<QDockWidget*>(name), &QDockWidget::visibilityChanged, this, [this](bool visible) {
+      if (!visible) restore_tool();
+    });
+  }
+  connect(playback_dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible || playback_dock_->isVisible()) return;  // hidden behind a tab is still open
+    playback_->stop();
+    show_plan_overlays();
+  });
+  for (auto* dock : findChildren<QDockWidget*>()) {
+    connect(dock, &QDockWidget::visibilityChanged, this, [this] { layout_timer_->start(); });
+    connect(dock, &QDockWidget::dockLocationChanged, this, [this] { layout_timer_->start(); });
+  }
+
   plan_progress_ = new QProgressBar;
-  plan_progress_->setMaximumWidth(200);
+  plan_progress_->setFixedWidth(160);
   plan_progress_->hide();
+  // Fixed widths: a status text that changes never moves the widgets beside it.
   plan_stage_ = new QLabel;
+  plan_stage_->setFixedWidth(220);
+  plan_state_ = new QLabel;
+  plan_state_->setObjectName("plan_state");
+  plan_state_->setFixedWidth(260);
+  statusBar()->addPermanentWidget(plan_state_);
   statusBar()->addPermanentWidget(plan_stage_);
   statusBar()->addPermanentWidget(plan_progress_);
 }
 
-void MainWindow::build_actions() {
+void MainWindow::build_file_menu() {
   auto* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&New"), QKeySequence::New, this, [this] { new_course(); });
   file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
     if (!keep_work()) return;
-    const QString path = options_.prompts.open_file_name(this, tr("Open Course"), kCourseFilter);
+    const QString path = options_.prompts.open_file_name(this, tr("Open Course"), kCourseFilter, dialog_folder());
     if (!path.isEmpty()) load(path);
   });
   recent_menu_ = file->addMenu(tr("Open &Recent"));
   rebuild_recent_menu();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
-  file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] {
-    const QString path = options_.prompts.save_file_name(this, tr("Save Course As"), kCourseFilter);
+  // Ctrl+Shift+S on every platform (QKeySequence::SaveAs is empty on some).
+  file->addAction(tr("Save &As..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this, [this] {
+    const QString suggested = file_path_.isEmpty() ? QDir(dialog_folder()).filePath("untitled.course.json") : file_path_;
+    const QString path = options_.prompts.save_file_name(this, tr("Save Course As"), kCourseFilter, suggested);
     if (!path.isEmpty()) save_as(path);
-  });
+  })->setObjectName("save_as");
   file->addSeparator();
   file->addAction(tr("Import &Mesh..."), this, [this] {
     const QString path = options_.prompts.open_file_name(
-        this, tr("Import Mesh"), tr("Meshes (*.obj *.stl *.ply *.off *.dae *.fbx *.gltf *.glb *.3ds);;All files (*)"));
+        this, tr("Import Mesh"), tr("Meshes (*.obj *.stl *.ply *.off *.dae *.fbx *.gltf *.glb *.3ds);;All files (*)"),
+        dialog_folder());
     if (!path.isEmpty()) import_mesh(path);
   });
   file->addAction(tr("Import &OctoMap..."), this, [this] {
-    const QString path = options_.prompts.open_file_name(this, tr("Import OctoMap"), tr("OctoMap (*.bt);;All files (*)"));
+    const QString path =
+        options_.prompts.open_file_name(this, tr("Import OctoMap"), tr("OctoMap (*.bt);;All files (*)"), dialog_folder());
     if (!path.isEmpty()) import_octomap(path);
   });
   export_menu_ = file->addMenu(tr("&Export Mission"));
   export_menu_->setToolTipsVisible(true);
-  for (const auto& [format, filter] : kExportFormats) {
+  for (const auto& [format, filter, extension] : kExportFormats) {
     const QString name = QString::fromLatin1(scene::export_format_name(format));
     auto* action = export_menu_->addAction(name, this, [this, format, filter, name] {
       const QString path = options_.prompts.save_file_name(this, tr("Export Mission (%1)").arg(name),
-                                                           QString::fromLatin1(filter) + ";;All files (*)");
+                                                           QString::fromLatin1(filter) + ";;All files (*)",
+                                                           suggested_export_name(format));
       if (!path.isEmpty()) export_mission(format, path);
     });
     action->setObjectName("export_" + name);
-    action->setEnabled(false);
-    action->setToolTip(export_tool_tip(false));
   }
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::build_edit_menu() {
   auto* edit = menuBar()->addMenu(tr("&Edit"));
   undo_action_ = edit->addAction(tr("&Undo"), QKeySequence::Undo, this, &MainWindow::undo);
-  redo_action_ = edit->addAction(tr("&Redo"), QKeySequence::Redo, this, &MainWindow::redo);
+  undo_action_->setObjectName("undo");
+  redo_action_ = edit->addAction(tr("&Redo"), this, &MainWindow::redo);
+  redo_action_->setObjectName("redo");
+  redo_action_->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
   edit->addSeparator();
   delete_action_ = edit->addAction(tr("&Delete"), QKeySequence::Delete, this, &MainWindow::delete_selection);
   duplicate_action_ = edit->addAction(tr("D&uplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this,
                                       &MainWindow::duplicate_selection);
   edit->addSeparator();
   edit->addAction(tr("Course &Settings..."), this, &MainWindow::edit_settings);
+}
 
+void MainWindow::build_view_menu() {
   auto* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Fit to Course"), QKeySequence(Qt::Key_F), viewport_, &Viewport::fit_to_course);
+  view->addAction(tr("Frame &Selection"), QKeySequence(Qt::Key_Period), this, [this] {
+    if (!viewport_->frame_selection()) statusBar()->showMessage(tr("Nothing selected to frame"), 5'000);
+  })->setObjectName("frame_selection");
+  view->addAction(tr("Frame Searc&h"), QKeySequence(Qt::SHIFT | Qt::Key_F), this, [this] {
+    if (!viewport_->frame_overlays()) statusBar()->showMessage(tr("No search or path drawn to frame"), 5'000);
+  })->setObjectName("frame_search");
   view->addAction(tr("&Top"), QKeySequence(Qt::Key_7), this, [this] { viewport_->set_view(ViewPreset::top); });
   view->addAction(tr("&Side"), QKeySequence(Qt::Key_1), this, [this] { viewport_->set_view(ViewPreset::side); });
   view->addAction(tr("&Iso"), QKeySequence(Qt::Key_5), this, [this] { viewport_->set_view(ViewPreset::iso); });
   view->addSeparator();
   for (auto* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+}
 
+void MainWindow::build_plan_menu() {
   auto* plan_menu = menuBar()->addMenu(tr("&Plan"));
   plan_action_ = plan_menu->addAction(tr("&Plan"), QKeySequence(Qt::CTRL | Qt::Key_R), this, &MainWindow::plan);
   plan_action_->setObjectName("plan");
@@ -250,81 +382,13 @@ void MainWindow::build_actions() {
   cancel_plan_action_->setObjectName("cancel_plan");
   cancel_plan_action_->setEnabled(false);
   plan_menu->addSeparator();
-  // The search debugger (docs/debugger.md): made on first use, searches the course as it is now.
-  plan_menu->addAction(tr("&Debug Global Search"), this, [this] {
-    auto* dock = findChild<QDockWidget*>("search_debugger_dock");
-    if (dock == nullptr) {
-      dock = new QDockWidget(tr("Global Search Debugger"), this);
-      dock->setObjectName("search_debugger_dock");
-      dock->setWidget(new SearchDebugger([this](Overlays o) { viewport_->set_overlays(std::move(o)); }));
-      addDockWidget(Qt::BottomDockWidgetArea, dock);
-    }
-    auto* debugger = static_cast<SearchDebugger*>(dock->widget());
-    try {
-      debugger->set_course(document_.course(), course_dir());
-    } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("Cannot debug the search: %1").arg(e.what()));
-      return;
-    }
-    dock->show();
-    debugger->search();
-  })->setObjectName("debug_global_search");
-  // The local best-first debugger: start to the first gate; clicks in the view pick tree nodes while it is open.
-  plan_menu->addAction(tr("Debug &Local Search"), this, [this] {
-    auto* dock = findChild<QDockWidget*>("local_search_debugger_dock");
-    if (dock == nullptr) {
-      dock = new QDockWidget(tr("Local Search Debugger"), this);
-      dock->setObjectName("local_search_debugger_dock");
-      dock->setWidget(new LocalSearchDebugger([this](Overlays o) { viewport_->set_overlays(std::move(o)); }));
-      addDockWidget(Qt::BottomDockWidgetArea, dock);
-      connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
-        if (!visible) viewport_->set_tool(tool_);
-      });
-    }
-    auto* debugger = static_cast<LocalSearchDebugger*>(dock->widget());
-    try {
-      debugger->set_course(document_.course(), course_dir());
-    } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("Cannot debug the local search: %1").arg(e.what()));
-      return;
-    }
-    dock->show();
-    viewport_->set_tool(debugger->pick_tool());
-    debugger->search();
-  })->setObjectName("debug_local_search");
-  // The lattice inspector: clicks in the view pick a cell while it is open.
-  plan_menu->addAction(tr("&Inspect Lattice"), this, [this] {
-    auto* dock = findChild<QDockWidget*>("lattice_inspector_dock");
-    if (dock == nullptr) {
-      dock = new QDockWidget(tr("Lattice Inspector"), this);
-      dock->setObjectName("lattice_inspector_dock");
-      dock->setWidget(new LatticeInspectorDock([this](Overlays o) { viewport_->set_overlays(std::move(o)); }));
-      addDockWidget(Qt::RightDockWidgetArea, dock);
-      connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
-        if (!visible) viewport_->set_tool(tool_);
-      });
-    }
-    auto* inspector = static_cast<LatticeInspectorDock*>(dock->widget());
-    inspector->set_course(document_.course());
-    dock->show();
-    viewport_->set_tool(inspector->pick_tool());
-  })->setObjectName("inspect_lattice");
-  // Playback with obstacle injection (docs/debugger.md): flies the course as it is now on a worker thread.
-  plan_menu->addAction(tr("Fly and Play &Back"), this, [this] {
-    auto* dock = findChild<QDockWidget*>("playback_dock");
-    if (dock == nullptr) {
-      dock = new QDockWidget(tr("Playback"), this);
-      dock->setObjectName("playback_dock");
-      dock->setWidget(new PlaybackDock(viewport_, [this] { viewport_->set_tool(tool_); }));
-      addDockWidget(Qt::BottomDockWidgetArea, dock);
-    }
-    auto* playback = static_cast<PlaybackDock*>(dock->widget());
-    playback->set_course(document_.course(), course_dir());
-    dock->show();
-    playback->start();
-    playback->set_playing(true);
-  })->setObjectName("fly_and_play_back");
+  plan_menu->addAction(tr("&Debug Global Search"), this, &MainWindow::debug_global_search)->setObjectName("debug_global_search");
+  plan_menu->addAction(tr("Debug &Local Search"), this, &MainWindow::debug_local_search)->setObjectName("debug_local_search");
+  plan_menu->addAction(tr("&Inspect Lattice"), this, &MainWindow::inspect_lattice)->setObjectName("inspect_lattice");
+  plan_menu->addAction(tr("Fly and Play &Back"), this, &MainWindow::fly_and_play_back)->setObjectName("fly_and_play_back");
+}
 
+void MainWindow::build_tools() {
   auto* tools = menuBar()->addMenu(tr("&Tools"));
   tool_actions_ = new QActionGroup(this);
   const auto tool = [&](const QString& text, QKeySequence key, EditorToolKind kind, const char* name) {
@@ -338,6 +402,11 @@ void MainWindow::build_actions() {
   tool(tr("Add &Gate"), QKeySequence(Qt::Key_G), EditorToolKind::add_gate, "tool_gate");
   tool(tr("Add &Box"), QKeySequence(Qt::Key_B), EditorToolKind::add_box, "tool_box");
   tool(tr("Add S&phere"), QKeySequence(Qt::Key_O), EditorToolKind::add_sphere, "tool_sphere");
+  tools->addSeparator();
+  snap_action_ = tools->addAction(tr("S&nap to Grid and 15° Headings"));
+  snap_action_->setObjectName("snap");
+  snap_action_->setCheckable(true);
+  snap_action_->setShortcut(QKeySequence(Qt::Key_X));
 
   auto* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools_toolbar");
@@ -352,9 +421,180 @@ void MainWindow::build_actions() {
   height_->setToolTip(tr("Height at which the add tools place new items"));
   bar->addWidget(height_);
   bar->addSeparator();
+  bar->addAction(snap_action_);
+  snap_step_ = new QDoubleSpinBox;
+  snap_step_->setObjectName("snap_step");
+  snap_step_->setRange(0.1, 1000);
+  snap_step_->setDecimals(1);
+  snap_step_->setValue(Snap{}.step_m);
+  snap_step_->setSuffix(" m");
+  snap_step_->setToolTip(tr("Grid step of the snap; headings snap to 15 degrees"));
+  bar->addWidget(snap_step_);
+  bar->addSeparator();
   bar->addAction(plan_action_);
   bar->addAction(cancel_plan_action_);
   set_plan_job({});
+}
+
+void MainWindow::debug_global_search() {
+  auto* dock = findChild<QDockWidget*>("search_debugger_dock");
+  try {
+    search_debugger_->set_course(document_.course(), course_dir());
+  } catch (const std::exception& e) {
+    options_.prompts.show_error(this, tr("Cannot debug the global search"), QString::fromStdString(e.what()));
+    return;
+  }
+  open_dock(*this, dock);
+  search_debugger_->search();
+  viewport_->frame_overlays();
+}
+
+// Start to the first gate; clicks in the view pick tree nodes while the dock is open.
+void MainWindow::debug_local_search() {
+  auto* dock = findChild<QDockWidget*>("local_search_debugger_dock");
+  try {
+    local_debugger_->set_course(document_.course(), course_dir());
+  } catch (const std::exception& e) {
+    options_.prompts.show_error(this, tr("Cannot debug the local search"), QString::fromStdString(e.what()));
+    return;
+  }
+  open_dock(*this, dock);
+  viewport_->set_tool(local_debugger_->pick_tool());
+  if (!local_debugger_->search()) return;
+  // The tree grows between the start and the first gate: frame that, not the whole course.
+  const scene::Course& c = document_.course();
+  Eigen::AlignedBox3d box(c.start.position, c.start.position);
+  box.extend(c.gates.front().position);
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(c.aircraft.min_turn_radius);
+  viewport_->frame(Eigen::AlignedBox3d(box.min() - margin, box.max() + margin));
+}
+
+// Clicks in the view pick a cell while the dock is open.
+void MainWindow::inspect_lattice() {
+  auto* dock = findChild<QDockWidget*>("lattice_inspector_dock");
+  lattice_inspector_->set_course(document_.course());
+  open_dock(*this, dock);
+  viewport_->set_tool(lattice_inspector_->pick_tool());
+}
+
+// Flies the course as it is now on a worker thread (docs/debugger.md).
+void MainWindow::fly_and_play_back() {
+  playback_->set_course(document_.course(), course_dir());
+  open_dock(*this, playback_dock_);
+  showing_plan_ = false;
+  playback_->start();
+  playback_->set_playing(true);
+}
+
+void MainWindow::show_tool_overlays(Overlays overlays) {
+  showing_plan_ = false;
+  viewport_->set_overlays(std::move(overlays));
+}
+
+// The plan's path, greyed out once the course changed after it was planned.
+void MainWindow::show_plan_overlays() {
+  showing_plan_ = true;
+  if (plan_.state() != scene::PlanState::out_of_date) {
+    viewport_->set_overlays(plan_overlays_);
+    return;
+  }
+  Overlays faded = plan_overlays_;
+  for (Polyline& line : faded.polylines) line.rgba = Eigen::Vector4f(0.5f, 0.5f, 0.5f, 1.0f);
+  faded.aircraft_position.reset();
+  viewport_->set_overlays(std::move(faded));
+}
+
+void MainWindow::plan_state_changed() {
+  const scene::PlanState state = plan_.state();
+  if (state == scene::PlanState::none) plan_overlays_ = {};
+  const bool exportable = state != scene::PlanState::none;
+  for (QAction* action : export_menu_->actions()) {
+    action->setEnabled(exportable);
+    action->setToolTip(exportable ? tr("The last plan's flown path") : tr("Plan the course first: the mission follows the flown path"));
+  }
+  plan_state_->setText(plan_state_text());
+  // An edit makes the playback's sensor and emergency circles those of another course: they go.
+  if (state == scene::PlanState::out_of_date && playback_->worker() != nullptr) playback_->stop();
+  if (showing_plan_ || state != scene::PlanState::current) show_plan_overlays();
+}
+
+QString MainWindow::plan_state_text() const {
+  switch (plan_.state()) {
+    case scene::PlanState::none: return tr("Not planned");
+    case scene::PlanState::current: return tr("Plan up to date (%1)").arg(QString::fromStdString(plan_.flight()->origin));
+    case scene::PlanState::out_of_date: return tr("Plan out of date: the course changed");
+  }
+  return {};
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::ShortcutOverride) return QMainWindow::eventFilter(watched, event);
+  auto* key = static_cast<QKeyEvent*>(event);
+  const bool undo = key->matches(QKeySequence::Undo);
+  const bool redo = undo_action_ != nullptr && redo_action_->shortcuts().contains(QKeySequence(key->keyCombination()));
+  if (!undo && !redo) return QMainWindow::eventFilter(watched, event);
+  auto* widget = qobject_cast<QWidget*>(watched);
+  if (widget == nullptr || widget->window() != this) return QMainWindow::eventFilter(watched, event);
+  // A line edit (or a spin box's) takes undo only while its own text has something to undo.
+  QLineEdit* line = qobject_cast<QLineEdit*>(widget);
+  if (line == nullptr && qobject_cast<QAbstractSpinBox*>(widget) != nullptr) line = widget->findChild<QLineEdit*>();
+  if (line == nullptr) return QMainWindow::eventFilter(watched, event);
+  const bool editing = undo ? line->isUndoAvailable() : line->isRedoAvailable();
+  if (editing) return QMainWindow::eventFilter(watched, event);
+  return true;  // not accepted: the shortcut goes to the window's action
+}
+
+void MainWindow::place_window() {
+  QSettings settings;
+  if (!restoreGeometry(settings.value("window/geometry").toByteArray())) {
+    // About 80 % of the screen, centred: room for the view and the docks without covering everything.
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+      const QRect available = screen->availableGeometry();
+      const QSize size(available.width() * 4 / 5, available.height() * 4 / 5);
+      resize(size);
+      move(available.center() - QPoint(size.width() / 2, size.height() / 2));
+    }
+  }
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    resizeDocks({problems_dock_}, {height() / 7}, Qt::Vertical);  // a list of a few lines, not half the window
+    resizeDocks({properties_dock_}, {width() / 4}, Qt::Horizontal);
+  }
+}
+
+void MainWindow::save_layout() {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+}
+
+void MainWindow::moveEvent(QMoveEvent* event) {
+  QMainWindow::moveEvent(event);
+  if (layout_timer_ != nullptr) layout_timer_->start();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  if (layout_timer_ != nullptr) layout_timer_->start();
+}
+
+QString MainWindow::dialog_folder() const {
+  return file_path_.isEmpty() ? QDir::homePath() : QFileInfo(file_path_).absolutePath();
+}
+
+QString MainWindow::suggested_export_name(scene::ExportFormat format) const {
+  // The course file's name (default.course.json: default.plan), else the course's own name.
+  QString base = file_path_.isEmpty() ? QString::fromStdString(document_.course().name) : QFileInfo(file_path_).fileName();
+  for (const char* suffix : {".course.json", ".json"}) {
+    if (base.endsWith(QLatin1String(suffix))) {
+      base.chop(static_cast<int>(qstrlen(suffix)));
+      break;
+    }
+  }
+  base.replace(QRegularExpression("[^A-Za-z0-9._-]+"), "-");
+  if (base.isEmpty()) base = "mission";
+  const auto* known = std::find_if(std::begin(kExportFormats), std::end(kExportFormats),
+                                   [format](const ExportFormatUi& f) { return f.format == format; });
+  return QDir(dialog_folder()).filePath(base + "." + QString::fromLatin1(known->extension));
 }
 
 void MainWindow::update_title() {
@@ -381,11 +621,7 @@ bool MainWindow::keep_work() {
   if (!document_.modified()) return true;
   const QString name = file_path_.isEmpty() ? tr("The untitled course") : QFileInfo(file_path_).fileName();
   switch (options_.prompts.unsaved_changes(this, name)) {
-    case UnsavedChoice::save: {
-      if (!file_path_.isEmpty()) return save();
-      const QString path = options_.prompts.save_file_name(this, tr("Save Course As"), kCourseFilter);
-      return !path.isEmpty() && save_as(path);
-    }
+    case UnsavedChoice::save: return save();
     case UnsavedChoice::discard: return true;
     case UnsavedChoice::cancel: return false;
   }
@@ -398,7 +634,8 @@ void MainWindow::adopt(scene::Course course, const QString& path, bool saved) {
   document_.reset(std::move(course), saved);
   viewport_->set_course(&document_.course(), course_dir());
   autosave_->set_course_file(file_path_);
-  viewport_->set_overlays({});
+  playback_->set_course(document_.course(), course_dir());  // stops a flight of the old course
+  show_plan_overlays();  // the reset dropped the plan: nothing of the old course stays drawn
   viewport_->fit_to_course();
   height_->setValue(document_.course().start.position.z());
   update_title();
@@ -430,7 +667,8 @@ bool MainWindow::load(const QString& path) {
 
 bool MainWindow::save() {
   if (file_path_.isEmpty()) {
-    const QString path = options_.prompts.save_file_name(this, tr("Save Course As"), kCourseFilter);
+    const QString path = options_.prompts.save_file_name(this, tr("Save Course As"), kCourseFilter,
+                                                         QDir(dialog_folder()).filePath("untitled.course.json"));
     return !path.isEmpty() && save_as(path);
   }
   return save_as(file_path_);
@@ -440,7 +678,9 @@ bool MainWindow::save_as(const QString& path) {
   finish_tool();
   const QString absolute = QFileInfo(path).absoluteFilePath();
   const QString new_dir = QFileInfo(absolute).absolutePath();
-  const bool rebased = absolute != file_path_ && rebase_paths(new_dir);
+  const QString old_dir = file_path_.isEmpty() ? QDir::currentPath() : QFileInfo(file_path_).absolutePath();
+  const bool rebased = absolute != file_path_ &&
+                       scene::rebase_relative_paths(document_, old_dir.toStdString(), new_dir.toStdString(), "Save As");
   try {
     scene::save_course(document_.course(), absolute.toStdString());
   } catch (const scene::CourseSaveError& e) {
@@ -470,32 +710,6 @@ std::string MainWindow::stored_path(const QString& path) const {
   return QDir(QFileInfo(file_path_).absolutePath()).relativeFilePath(absolute).toStdString();
 }
 
-// Files named relative to the old folder keep naming the same files from the new one.
-bool MainWindow::rebase_paths(const QString& new_dir) {
-  const QDir from(file_path_.isEmpty() ? QDir::currentPath() : QFileInfo(file_path_).absolutePath());
-  const QDir to(new_dir);
-  const auto rebased = [&](const std::string& file) {
-    return to.relativeFilePath(from.absoluteFilePath(QString::fromStdString(file))).toStdString();
-  };
-  const scene::Course& c = document_.course();
-  document_.begin_transaction("Save As");
-  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
-    const auto* mesh = std::get_if<scene::MeshShape>(&c.obstacles[i].shape);
-    if (mesh == nullptr || !is_relative(mesh->file)) continue;
-    scene::Obstacle moved = c.obstacles[i];
-    std::get<scene::MeshShape>(moved.shape).file = rebased(mesh->file);
-    if (moved == c.obstacles[i]) continue;
-    document_.execute(std::make_unique<scene::ReplaceItem>(
-        "Save As", scene::ItemRef{scene::ItemRef::Kind::obstacle, static_cast<int>(i)}, moved));
-  }
-  if (c.octomap && is_relative(c.octomap->file)) {
-    auto settings = scene::settings_of(c);
-    settings.octomap->file = rebased(c.octomap->file);
-    if (settings != scene::settings_of(c)) document_.execute(std::make_unique<scene::ReplaceSettings>("Save As", settings));
-  }
-  return document_.commit_transaction();
-}
-
 bool MainWindow::import_mesh(const QString& path) {
   finish_tool();
   try {
@@ -506,6 +720,13 @@ bool MainWindow::import_mesh(const QString& path) {
   }
   scene::MeshShape mesh;
   mesh.file = stored_path(path);
+  // On the ground where the view looks (its centre), inside the world; the world's middle when the view
+  // looks above the horizon.
+  const scene::WorldBounds& world = document_.course().world;
+  const QPointF centre(viewport_->width() / 2.0, viewport_->height() / 2.0);
+  const Eigen::Vector3d middle = (world.min + world.max) / 2.0;
+  const auto ground = viewport_->pick_on_plane(centre, world.min.z());
+  mesh.translate = snapped(inside_world(world, ground.value_or(Eigen::Vector3d(middle.x(), middle.y(), world.min.z())), 0.0), snap());
   document_.execute(scene::add_obstacle(document_.course(), scene::Obstacle{mesh, true}));
   document_.set_selection(
       scene::ItemRef{scene::ItemRef::Kind::obstacle, static_cast<int>(document_.course().obstacles.size()) - 1});
@@ -523,6 +744,14 @@ bool MainWindow::import_octomap(const QString& path) {
   auto settings = scene::settings_of(document_.course());
   settings.octomap = scene::OctomapRef{stored_path(path)};
   document_.execute(std::make_unique<scene::ReplaceSettings>("Import OctoMap", settings));
+  // The view has read the map: what it could not draw is said now, and stays in Problems.
+  if (!viewport_->scene_problems().empty()) {
+    QStringList messages;
+    for (const std::string& m : viewport_->scene_problems()) messages << QString::fromStdString(m);
+    options_.prompts.show_error(this, tr("OctoMap imported with problems"), messages.join("\n"));
+  } else {
+    statusBar()->showMessage(tr("Imported %1").arg(QFileInfo(path).fileName()), 5'000);
+  }
   return true;
 }
 
@@ -540,12 +769,16 @@ bool MainWindow::offer_recovery() {
     return false;
   }
   adopt(*load.course, recovery->course_file, false);
+  // The recovery file holds the course, not its history.
+  statusBar()->showMessage(tr("Restored unsaved work. The undo history before the crash was not kept."), 20'000);
   return true;
 }
 
 void MainWindow::finish_tool() {
   if (tool_ != nullptr) tool_->finish();
 }
+
+void MainWindow::restore_tool() { viewport_->set_tool(tool_); }
 
 void MainWindow::undo() {
   finish_tool();
@@ -598,6 +831,13 @@ void MainWindow::set_tool(EditorToolKind kind) {
 
 double MainWindow::working_height() const { return height_->value(); }
 
+Snap MainWindow::snap() const { return {snap_action_->isChecked(), snap_step_->value(), Snap{}.heading_deg}; }
+
+void MainWindow::set_snap(Snap snap) {
+  snap_action_->setChecked(snap.on);
+  snap_step_->setValue(snap.step_m);
+}
+
 void MainWindow::set_working_height(double height) { height_->setValue(height); }
 
 void MainWindow::set_plan_job(PlanJob job) {
@@ -610,6 +850,8 @@ void MainWindow::set_plan_job(PlanJob job) {
 void MainWindow::plan() {
   if (!plan_job_ || plan_worker_->running()) return;
   finish_tool();
+  planning_generation_ = document_.generation();
+  playback_->stop();  // its circles would stay over the new plan
   plan_worker_->start(plan_job_, document_.course(), course_dir());
   plan_action_->setEnabled(false);
   cancel_plan_action_->setEnabled(true);
@@ -623,33 +865,58 @@ void MainWindow::plan_finished(bool ok, const QString& message) {
   cancel_plan_action_->setEnabled(false);
   plan_progress_->hide();
   plan_stage_->clear();
-  viewport_->set_overlays(plan_worker_->outcome().overlays);  // a failed plan may draw its best partial path
-  const bool flown = !plan_worker_->outcome().flown.empty();
-  for (QAction* action : export_menu_->actions()) {
-    action->setEnabled(flown);
-    action->setToolTip(export_tool_tip(flown));
+  auto pending = std::exchange(export_after_plan_, std::nullopt);
+  const PlanOutcome& outcome = plan_worker_->outcome();
+  if (planning_generation_ != document_.generation()) {  // another course was opened while it planned
+    statusBar()->showMessage(tr("The plan of the course closed while planning was dropped"), 10'000);
+    return;
   }
-  if (ok) {
-    statusBar()->showMessage(message, 10'000);
+  plan_overlays_ = outcome.overlays;  // a failed plan may draw its best partial path
+  if (!outcome.flown.empty()) {
+    plan_.record({outcome.course, outcome.flown, outcome.ok, "Plan"}, planning_generation_);
   } else {
-    options_.prompts.show_error(this, tr("Planning failed"), message);
+    plan_.drop();
   }
+  show_plan_overlays();
+  if (!ok) {
+    options_.prompts.show_error(this, tr("Planning failed"), message);
+    return;
+  }
+  statusBar()->showMessage(message, 10'000);
+  if (pending) export_mission(pending->first, pending->second);
 }
 
 bool MainWindow::export_mission(scene::ExportFormat format, const QString& path) {
-  const PlanOutcome& plan = plan_worker_->outcome();
-  if (plan.flown.empty()) {
+  const scene::PlannedFlight* flight = plan_.flight();
+  if (flight == nullptr) {
     options_.prompts.show_error(this, tr("Export failed"), tr("Nothing to export: plan the course first."));
     return false;
   }
+  QString what = tr("the plan made by %1").arg(QString::fromStdString(flight->origin));
+  if (plan_.state() == scene::PlanState::out_of_date) {
+    const QString name = QString::fromStdString(document_.course().name);
+    switch (options_.prompts.out_of_date_export(
+        this, tr("%1 changed after it was planned. Plan it again and export the new flight, or export the old "
+                 "plan of %2 gates?")
+                  .arg(name)
+                  .arg(flight->course.gates.size()))) {
+      case OutOfDateExportChoice::plan_again:
+        if (!plan_job_ || plan_worker_->running()) return false;
+        plan();
+        export_after_plan_ = std::pair(format, path);
+        return false;
+      case OutOfDateExportChoice::export_old_plan: what = tr("the out-of-date plan"); break;
+      case OutOfDateExportChoice::cancel: return false;
+    }
+  }
   try {
-    scene::export_mission(plan.course, plan.flown, format, path.toStdString());
+    scene::export_mission(flight->course, flight->flown, format, path.toStdString());
   } catch (const std::exception& e) {  // MissionExportError names the file; anything else is a bug worth showing
     options_.prompts.show_error(this, tr("Export failed"), QString::fromStdString(e.what()));
     return false;
   }
-  statusBar()->showMessage(plan.ok ? tr("Wrote %1").arg(path)
-                                   : tr("Wrote %1 (the flight did not pass every gate)").arg(path),
+  statusBar()->showMessage(flight->complete ? tr("Wrote %1 from %2").arg(path, what)
+                                            : tr("Wrote %1 from %2 (the flight did not pass every gate)").arg(path, what),
                            10'000);
   return true;
 }
@@ -667,8 +934,13 @@ void MainWindow::add_recent(const QString& path) {
 
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
-  for (const QString& path : recent_files()) {
-    recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] { open_file(path); })->setToolTip(path);
+  const QStringList files = recent_files();
+  for (const QString& path : files) {
+    // Two files of one name are told apart by their folders.
+    const QString name = QFileInfo(path).fileName();
+    const bool shared = std::count_if(files.begin(), files.end(), [&](const QString& f) { return QFileInfo(f).fileName() == name; }) > 1;
+    const QString text = shared ? tr("%1 (%2)").arg(name, QDir::toNativeSeparators(QFileInfo(path).absolutePath())) : name;
+    recent_menu_->addAction(text, this, [this, path] { open_file(path); })->setToolTip(path);
   }
   recent_menu_->setEnabled(!recent_menu_->isEmpty());
 }
@@ -680,9 +952,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   plan_worker_->cancel();
   autosave_->discard();
-  QSettings settings;
-  settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  save_layout();
   event->accept();
 }
 

@@ -5,6 +5,7 @@
 #include <QStyle>
 
 #include <algorithm>
+#include <utility>
 
 namespace slalom::ui {
 
@@ -13,7 +14,9 @@ ProblemsPanel::ProblemsPanel(scene::CourseDocument& document, QWidget* parent)
   setObjectName("problems");
   setWordWrap(true);
   connect(this, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
-    const auto& problem = problems_[static_cast<std::size_t>(row(item))];
+    const int index = row(item) - static_cast<int>(file_problems_.size());
+    if (index < 0) return;  // a file problem names no item
+    const auto& problem = problems_[static_cast<std::size_t>(index)];
     if (problem.item && scene::item_exists(document_.course(), *problem.item)) document_.set_selection(problem.item);
   });
   connect(this, &QListWidget::itemClicked, this, &QListWidget::itemActivated);
@@ -23,11 +26,19 @@ ProblemsPanel::ProblemsPanel(scene::CourseDocument& document, QWidget* parent)
 
 ProblemsPanel::~ProblemsPanel() = default;
 
-void ProblemsPanel::refresh() {
+void ProblemsPanel::set_file_problems(std::vector<std::string> messages) {
+  if (messages == file_problems_) return;
+  file_problems_ = std::move(messages);
+  refresh(true);
+}
+
+void ProblemsPanel::refresh(bool force) {
   auto problems = scene::live_problems(document_.course());
-  if (problems == problems_ && count() == static_cast<int>(problems.size())) return;
+  if (!force && problems == problems_ && count() == static_cast<int>(problems.size() + file_problems_.size())) return;
   problems_ = std::move(problems);
   clear();
+  for (const std::string& message : file_problems_)
+    addItem(new QListWidgetItem(style()->standardIcon(QStyle::SP_MessageBoxCritical), QString::fromStdString(message)));
   std::vector<scene::ItemRef> items;
   for (const auto& p : problems_) {
     const bool error = p.severity == scene::Problem::Severity::error;

@@ -1,6 +1,7 @@
 #include "slalom/ui/playback/playback_dock.hpp"
 
 #include "slalom/scene/mesh_import.hpp"
+#include "slalom/ui/editor/tools.hpp"
 #include "slalom/ui/playback/flight_overlays.hpp"
 #include "slalom/ui/playback/playback.hpp"
 #include "slalom/ui/playback/playback_timeline.hpp"
@@ -25,6 +26,8 @@ namespace slalom::ui {
 namespace {
 
 constexpr int kFrameMs = 33;
+constexpr qint64 kNoticeMs = 3000;
+const Eigen::Vector4f kPreviewRgba(0.55f, 0.9f, 1.0f, 1.0f);  // the editor's ghost colour
 // How far the simulated flight may run ahead of the playback: enough to hide a replan's latency, short
 // enough that an obstacle dropped ahead of the shown aircraft is still ahead of the simulated one.
 double lookahead(double speed) { return std::max(1.0, 0.2 * speed); }
@@ -37,13 +40,25 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
     : QWidget(parent),
       viewport_(viewport),
       restore_tool_(std::move(restore_tool)),
-      tool_([this](Viewport& view, const QPointF& at) {
-        if (!snapshot_ || snapshot_->flown.trajectory.empty()) return false;
-        const double height = Playback(snapshot_->flown, 0.0).sample_at(time_).position.z();
-        const auto point = view.pick_on_plane(at, height);
-        if (point) inject_at(*point);
-        return point.has_value();
-      }) {
+      tool_(
+          [this](Viewport& view, const QPointF& at) {
+            const auto point = injection_point(view, at);
+            if (!point) return false;
+            if (!inject_at(*point)) {
+              notice_ = tr("an obstacle is already placed there");
+              notice_clock_.start();
+              status_->setText(status_text());
+            }
+            return true;
+          },
+          [this](Viewport& view, const QPointF& at) {
+            const auto point = injection_point(view, at);
+            view.set_ghost(point ? outline_of(scene::Obstacle{std::visit([](const auto& s) -> scene::ObstacleShape { return s; },
+                                                                          shape_at(*point)),
+                                                               false},
+                                              kPreviewRgba)
+                                 : std::vector<Polyline>{});
+          }) {
   play_button_ = new QPushButton(tr("Play"));
   play_button_->setCheckable(true);
   speed_box_ = new QComboBox;
@@ -98,14 +113,9 @@ PlaybackDock::~PlaybackDock() {
 }
 
 void PlaybackDock::set_course(const scene::Course& course, const std::string& course_dir) {
-  worker_.reset();
-  snapshot_.reset();
+  stop();
   course_ = course;
   course_dir_ = course_dir;
-  time_ = 0.0;
-  set_playing(false);
-  timer_->stop();
-  status_->setText(tr("Not flying"));
 }
 
 void PlaybackDock::start() {
@@ -119,6 +129,16 @@ void PlaybackDock::start() {
   clock_.start();
   timer_->start();
   status_->setText(tr("Planning the first route..."));
+}
+
+void PlaybackDock::stop() {
+  worker_.reset();
+  snapshot_.reset();
+  placed_.clear();
+  time_ = 0.0;
+  set_playing(false);
+  timer_->stop();
+  status_->setText(tr("Not flying"));
 }
 
 void PlaybackDock::set_playing(bool playing) {
@@ -159,21 +179,62 @@ void PlaybackDock::set_inject_tool(bool on) {
   if (viewport_ == nullptr) return;
   if (on) {
     viewport_->set_tool(&tool_);
-  } else if (restore_tool_) {
+    return;
+  }
+  viewport_->set_ghost({});
+  if (restore_tool_) {
     restore_tool_();
   } else {
     viewport_->set_tool(nullptr);
   }
 }
 
-void PlaybackDock::inject_at(const Eigen::Vector3d& centre) {
-  if (!worker_) return;
+InjectedShape PlaybackDock::shape_at(const Eigen::Vector3d& centre) const {
   const double size = size_box_->value();
-  if (shape_box_->currentIndex() == 0) {
-    worker_->inject(scene::SphereShape{centre, size});
-  } else {
-    worker_->inject(scene::BoxShape{centre - Eigen::Vector3d::Constant(size), centre + Eigen::Vector3d::Constant(size)});
-  }
+  if (shape_box_->currentIndex() == 0) return scene::SphereShape{centre, size};
+  return scene::BoxShape{centre - Eigen::Vector3d::Constant(size), centre + Eigen::Vector3d::Constant(size)};
+}
+
+bool PlaybackDock::inject_at(const Eigen::Vector3d& centre) {
+  if (!worker_) return false;
+  const InjectedShape shape = shape_at(centre);
+  const bool placed = std::find(placed_.begin(), placed_.end(), shape) != placed_.end() ||
+                      (snapshot_ && std::any_of(snapshot_->injected.begin(), snapshot_->injected.end(),
+                                                [&](const InjectedObstacle& o) { return o.shape == shape; }));
+  if (placed) return false;
+  worker_->inject(shape);
+  placed_.push_back(shape);
+  draw();
+  return true;
+}
+
+std::size_t PlaybackDock::injected_count() const { return placed_.size() + (snapshot_ ? snapshot_->injected.size() : 0); }
+
+std::optional<Eigen::Vector3d> PlaybackDock::injection_point(const Viewport& view, const QPointF& at) const {
+  if (!snapshot_ || snapshot_->flown.trajectory.empty()) return std::nullopt;
+  constexpr double kSnapPx = 24.0;
+  std::optional<Eigen::Vector3d> best;
+  double best_px = kSnapPx;
+  const auto consider = [&](const std::vector<Eigen::Vector3d>& line) {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const auto a = view.project(line[i]), b = view.project(line[i + 1]);
+      if (!a || !b) continue;
+      const QPointF ab = *b - *a;
+      const double len2 = QPointF::dotProduct(ab, ab);
+      const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(at - *a, ab) / len2, 0.0, 1.0) : 0.0;
+      const QPointF on = *a + t * ab;
+      const double px = std::hypot(on.x() - at.x(), on.y() - at.y());
+      if (px < best_px) {
+        best_px = px;
+        best = line[i] + t * (line[i + 1] - line[i]);
+      }
+    }
+  };
+  consider(snapshot_->path);
+  consider(snapshot_->global_route);
+  if (best) return best;
+  const double height = Playback(snapshot_->flown, 0.0).sample_at(time_).position.z();
+  return view.pick_on_plane(at, height);
 }
 
 bool PlaybackDock::inject_ahead(double distance) {
@@ -187,7 +248,14 @@ void PlaybackDock::tick() {
   const double dt = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
   clock_.restart();
   if (!worker_) return;
-  if (auto s = worker_->snapshot()) snapshot_ = std::move(s);
+  if (auto s = worker_->snapshot()) {
+    snapshot_ = std::move(s);
+    // What the flight has taken in is drawn from the snapshot now.
+    std::erase_if(placed_, [&](const InjectedShape& shape) {
+      return std::any_of(snapshot_->injected.begin(), snapshot_->injected.end(),
+                         [&](const InjectedObstacle& o) { return o.shape == shape; });
+    });
+  }
   if (!worker_->error().empty()) {
     status_->setText(tr("Cannot fly: %1").arg(QString::fromStdString(worker_->error())));
     timer_->stop();
@@ -211,7 +279,13 @@ void PlaybackDock::draw() {
   timeline_->set_time(time_);
   status_->setText(status_text());
   if (viewport_ == nullptr) return;
-  viewport_->set_overlays(flight_overlays(s, *course_, time_));
+  if (placed_.empty()) {
+    viewport_->set_overlays(flight_overlays(s, *course_, time_));
+  } else {
+    FlightSnapshot with_placed = s;
+    for (const InjectedShape& shape : placed_) with_placed.injected.push_back({shape, false});
+    viewport_->set_overlays(flight_overlays(with_placed, *course_, time_));
+  }
   if (chase_ && !s.flown.trajectory.empty()) {
     const auto now = playback.sample_at(time_);
     Camera c = viewport_->camera();
@@ -231,9 +305,10 @@ QString PlaybackDock::status_text() const {
                      .arg(QString::fromLatin1(planning::runtime::to_string(s.status)))
                      .arg(s.flown.replans)
                      .arg(s.flown.emergencies)
-                     .arg(s.injected.size())
+                     .arg(injected_count())
                      .arg(sensed);
   if (!s.reason.empty()) text += tr(" | %1").arg(QString::fromStdString(s.reason));
+  if (!notice_.isEmpty() && notice_clock_.isValid() && notice_clock_.elapsed() < kNoticeMs) text += " | " + notice_;
   return text;
 }
 

@@ -64,6 +64,17 @@ void Camera::pan(double dx_px, double dy_px, const ViewSize& size) {
 
 void Camera::zoom(double factor) { distance = std::max(kMinDistance, distance * factor); }
 
+// The point under the cursor at the target's depth stays put: eye and target scale about it.
+void Camera::zoom_at(double factor, double x_px, double y_px, const ViewSize& size) {
+  const double scaled = std::max(kMinDistance, distance * factor);
+  const Ray r = ray(x_px, y_px, size);
+  const double along = distance / std::max(1e-9, r.direction.dot(forward()));  // to the target's depth plane
+  const Eigen::Vector3d anchor = r.origin + along * r.direction;
+  const double applied = scaled / distance;
+  target = anchor + (target - anchor) * applied;
+  distance = scaled;
+}
+
 Ray Camera::ray(double x_px, double y_px, const ViewSize& size) const {
   const double ndc_x = 2.0 * x_px / size.width_px - 1.0;
   const double ndc_y = 1.0 - 2.0 * y_px / size.height_px;
@@ -95,6 +106,10 @@ Camera fit_camera(const Eigen::AlignedBox3d& box, ViewPreset preset, double aspe
       c.elevation = 0.0;
       break;
   }
+  return framed(c, box, aspect);
+}
+
+Camera framed(Camera c, const Eigen::AlignedBox3d& box, double aspect) {
   c.target = box.center();
   // The distance at which every corner lies inside the frustum, each side checked (a sphere would leave
   // the flat courses small in the top view).
@@ -107,7 +122,7 @@ Camera fit_camera(const Eigen::AlignedBox3d& box, ViewPreset preset, double aspe
     needed = std::max(needed, std::abs(q.dot(r)) / tan_x - depth);
     needed = std::max(needed, std::abs(q.dot(u)) / tan_y - depth);
   }
-  c.distance = needed * 1.05;  // a small margin around the course
+  c.distance = needed * 1.05;  // a small margin around the box
   return c;
 }
 

@@ -1,13 +1,17 @@
 #include "slalom/ui/render/render_scene.hpp"
 
-#include "slalom/scene/environment.hpp"
-#include "slalom/scene/octomap_io.hpp"
+#include "slalom/scene/octomap_leaves.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 namespace slalom::ui {
+
+namespace {
+// Instanced cubes: a million draw at the render bench's rate; a finer map is drawn at a coarser tree depth.
+constexpr std::size_t kMaxDrawnVoxels = 1'000'000;
+}  // namespace
 
 Eigen::AlignedBox3d world_box(const scene::Course& course) {
   return {course.world.min, course.world.max};
@@ -73,20 +77,39 @@ RenderScene make_render_scene(const scene::Course& course, const std::string& co
     }
   }
   if (course.octomap) {
-    // The map's voxels alone: an environment of the course without its obstacles, at the map's resolution.
     try {
-      scene::Course map_only = course;
-      map_only.obstacles.clear();
-      const double resolution = scene::load_octomap_summary(dir / course.octomap->file).resolution;
-      const scene::Environment environment(map_only, dir, {resolution, 2.0 * resolution});
-      for (const scene::Voxel& v : environment.voxels()) {
-        out.voxels.push_back({v.centre.cast<float>(), static_cast<float>(v.size)});
-      }
-    } catch (const std::exception& e) {  // OctomapLoadError, or a map the environment cannot hold
+      for (const scene::OctomapLeaf& leaf : scene::load_occupied_leaves(dir / course.octomap->file, kMaxDrawnVoxels).occupied)
+        out.voxels.push_back({leaf.centre.cast<float>(), static_cast<float>(leaf.size)});
+    } catch (const std::exception& e) {  // OctomapLoadError names the file
       out.problems.emplace_back(e.what());
     }
   }
   return out;
+}
+
+Eigen::AlignedBox3d item_extent(const RenderScene& scene, scene::ItemRef item) {
+  const scene::Course& c = scene.course;
+  const auto around = [](const Eigen::Vector3d& centre, double half) {
+    return Eigen::AlignedBox3d(centre - Eigen::Vector3d::Constant(half), centre + Eigen::Vector3d::Constant(half));
+  };
+  switch (item.kind) {
+    case scene::ItemRef::Kind::start: return around(c.start.position, marker_length(c));
+    case scene::ItemRef::Kind::gate: {
+      const scene::Gate& g = c.gates.at(static_cast<std::size_t>(item.index));
+      return around(g.position, g.radius);
+    }
+    case scene::ItemRef::Kind::obstacle: break;
+  }
+  const scene::ObstacleShape& shape = c.obstacles.at(static_cast<std::size_t>(item.index)).shape;
+  if (const auto* box = std::get_if<scene::BoxShape>(&shape)) return {box->min, box->max};
+  if (const auto* sphere = std::get_if<scene::SphereShape>(&shape)) return around(sphere->center, sphere->radius);
+  const auto& mesh = std::get<scene::MeshShape>(shape);
+  const auto loaded = scene.meshes.find(mesh.file);
+  if (loaded == scene.meshes.end()) return around(mesh.translate, placeholder_mesh_size(mesh) / 2.0);
+  const Eigen::Affine3d to_world = mesh_transform(mesh);
+  Eigen::AlignedBox3d box;
+  for (const auto& v : loaded->second.vertices) box.extend(to_world * v);
+  return box;
 }
 
 }  // namespace slalom::ui

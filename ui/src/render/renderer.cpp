@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -66,12 +67,15 @@ uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform bool u_instanced;
+uniform vec2 u_height_range;  // voxels: the map's lowest and highest centre
 out vec3 v_normal;
 out vec3 v_world;
+out float v_height;  // voxels: 0 at the lowest, 1 at the highest
 void main() {
   vec3 world = u_instanced ? a_instance.xyz + a_position * a_instance.w : (u_model * vec4(a_position, 1.0)).xyz;
   v_normal = u_instanced ? a_normal : u_normal_matrix * a_normal;
   v_world = world;
+  v_height = u_instanced ? clamp((a_instance.z - u_height_range.x) / max(u_height_range.y - u_height_range.x, 1e-3), 0.0, 1.0) : 0.0;
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )";
@@ -80,16 +84,24 @@ void main() {
 const char* const kLitFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_world;
+in float v_height;
 uniform vec4 u_rgba;
 uniform vec3 u_eye;
+uniform bool u_by_height;  // OctoMap voxels, coloured by height as octovis does: blue low ... red high
 out vec4 frag;
+vec3 height_colour(float t) {
+  float h = (1.0 - t) * 4.0;  // hue from red (0) to blue (4) in sixths of the circle
+  vec3 k = clamp(abs(mod(h + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+  return mix(vec3(1.0), k, 0.8);
+}
 void main() {
   vec3 to_eye = normalize(u_eye - v_world);
   vec3 n = normalize(v_normal);
   if (dot(n, to_eye) < 0.0) n = -n;
   float sun = max(dot(n, normalize(vec3(0.4, -0.3, 0.85))), 0.0);
   float head = max(dot(n, to_eye), 0.0);
-  frag = vec4(min(u_rgba.rgb * (0.25 + 0.5 * sun + 0.35 * head), vec3(1.0)), u_rgba.a);
+  vec3 base = u_by_height ? height_colour(v_height) : u_rgba.rgb;
+  frag = vec4(min(base * (0.25 + 0.5 * sun + 0.35 * head), vec3(1.0)), u_rgba.a);
 }
 )";
 
@@ -227,6 +239,7 @@ struct Renderer::Impl {
   std::map<std::string, Buffer> meshes;
   GLuint voxel_vao = 0, voxel_instances = 0;
   GLsizei voxel_count = 0;
+  Eigen::Vector2f voxel_heights = Eigen::Vector2f::Zero();  // lowest and highest voxel centre
   Buffer grid;  // grid lines and world edges, then the scale bar's last kScaleBarVertices
   static constexpr GLsizei kScaleBarVertices = 6;
   Buffer polylines, segments, points, text;
@@ -404,6 +417,11 @@ void Renderer::set_voxels(const std::vector<Voxel>& voxels) {
   glBindBuffer(GL_ARRAY_BUFFER, impl_->voxel_instances);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(voxels.size() * sizeof(Voxel)), voxels.data(), GL_STATIC_DRAW);
   impl_->voxel_count = static_cast<GLsizei>(voxels.size());
+  impl_->voxel_heights = {std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()};
+  for (const Voxel& v : voxels) {
+    impl_->voxel_heights.x() = std::min(impl_->voxel_heights.x(), v.center.z());
+    impl_->voxel_heights.y() = std::max(impl_->voxel_heights.y(), v.center.z());
+  }
 }
 
 void Renderer::set_overlays(const Overlays& overlays) {
@@ -523,10 +541,13 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
   draw_obstacles(true);
   if (r.voxel_count > 0) {
     glUniform1i(r.uniform(r.lit, "u_instanced"), GL_TRUE);
+    glUniform1i(r.uniform(r.lit, "u_by_height"), GL_TRUE);
+    glUniform2fv(r.uniform(r.lit, "u_height_range"), 1, r.voxel_heights.data());
     glUniform4fv(r.uniform(r.lit, "u_rgba"), 1, kVoxel.data());
     glBindVertexArray(r.voxel_vao);
     glDrawArraysInstanced(GL_TRIANGLES, 0, r.cube.count, r.voxel_count);
     glUniform1i(r.uniform(r.lit, "u_instanced"), GL_FALSE);
+    glUniform1i(r.uniform(r.lit, "u_by_height"), GL_FALSE);
   }
 
   // Overlays: polylines thick, tree segments thin, points round.

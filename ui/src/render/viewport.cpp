@@ -1,5 +1,6 @@
 #include "slalom/ui/render/viewport.hpp"
 
+#include "slalom/scene/commands.hpp"
 #include "slalom/ui/render/picking.hpp"
 #include "slalom/ui/render/renderer.hpp"
 
@@ -40,6 +41,7 @@ struct Viewport::Impl {
   std::optional<scene::ItemRef> selection;
   std::vector<scene::ItemRef> highlighted;
   Overlays overlays;
+  std::vector<Polyline> ghost;
   std::optional<TriangleMesh> aircraft_mesh;
   bool aircraft_dirty = false;
   Camera camera;
@@ -79,11 +81,15 @@ void Viewport::set_course(const scene::Course* course, const std::string& course
   impl_->course = course;
   impl_->course_dir = course_dir;
   impl_->scene = course ? make_render_scene(*course, course_dir) : RenderScene{};
-  for (const std::string& problem : impl_->scene.problems) qWarning("Viewport: %s", problem.c_str());
   impl_->scene_files = course ? referenced_files(*course) : std::set<std::string>{};
   impl_->scene_dirty = true;
   fit_to_course();
+  emit scene_problems_changed();
 }
+
+const std::vector<std::string>& Viewport::scene_problems() const { return impl_->scene.problems; }
+
+std::size_t Viewport::drawn_voxels() const { return impl_->scene.voxels.size(); }
 
 void Viewport::course_changed() {
   if (!impl_->course) return;
@@ -114,6 +120,15 @@ void Viewport::set_overlays(Overlays overlays) {
   update();
 }
 
+void Viewport::set_ghost(std::vector<Polyline> lines) {
+  if (lines.empty() && impl_->ghost.empty()) return;
+  impl_->ghost = std::move(lines);
+  impl_->overlays_dirty = true;
+  update();
+}
+
+const std::vector<Polyline>& Viewport::ghost() const { return impl_->ghost; }
+
 void Viewport::set_aircraft_mesh(TriangleMesh mesh) {
   impl_->aircraft_mesh = std::move(mesh);
   impl_->aircraft_dirty = true;
@@ -129,6 +144,45 @@ void Viewport::set_view(ViewPreset preset) {
   impl_->camera = fit_camera(course_extent(impl_->scene.course), preset, aspect);
   impl_->fitted = preset;
   update();
+}
+
+void Viewport::frame(const Eigen::AlignedBox3d& box) {
+  constexpr double kMinFramedSize = 10.0;  // a single node or a small gate still fills a sensible part of the view
+  Eigen::AlignedBox3d grown = box;
+  const Eigen::Vector3d half = (box.sizes().cwiseMax(kMinFramedSize) - box.sizes()) / 2.0;
+  grown.min() -= half;
+  grown.max() += half;
+  const double aspect = static_cast<double>(std::max(1, width())) / std::max(1, height());
+  impl_->camera = framed(impl_->camera, grown, aspect);
+  impl_->fitted.reset();
+  update();
+}
+
+std::optional<Eigen::AlignedBox3d> Viewport::overlays_extent() const {
+  const Overlays& o = impl_->overlays;
+  Eigen::AlignedBox3d box;
+  for (const Polyline& line : o.polylines)
+    for (const auto& p : line.points) box.extend(p.cast<double>());
+  for (const auto& p : o.segments) box.extend(p.cast<double>());
+  for (const auto& p : o.points) box.extend(p.cast<double>());
+  if (o.aircraft_position) box.extend(*o.aircraft_position);
+  if (box.isEmpty()) return std::nullopt;
+  return box;
+}
+
+const Overlays& Viewport::overlays() const { return impl_->overlays; }
+
+bool Viewport::frame_overlays() {
+  const auto box = overlays_extent();
+  if (!box) return false;
+  frame(*box);
+  return true;
+}
+
+bool Viewport::frame_selection() {
+  if (!impl_->selection || !scene::item_exists(impl_->scene.course, *impl_->selection)) return false;
+  frame(item_extent(impl_->scene, *impl_->selection));
+  return true;
 }
 
 const Camera& Viewport::camera() const { return impl_->camera; }
@@ -189,7 +243,12 @@ void Viewport::paintGL() {
   } else if (v.course_dirty) {
     v.renderer->set_course(v.scene.course);
   }
-  if (v.overlays_dirty) v.renderer->set_overlays(v.overlays);
+  if (v.overlays_dirty && v.ghost.empty()) v.renderer->set_overlays(v.overlays);
+  if (v.overlays_dirty && !v.ghost.empty()) {
+    Overlays with_ghost = v.overlays;
+    with_ghost.polylines.insert(with_ghost.polylines.end(), v.ghost.begin(), v.ghost.end());
+    v.renderer->set_overlays(with_ghost);
+  }
   if (v.aircraft_dirty) v.renderer->set_aircraft_mesh(*v.aircraft_mesh);
   v.aircraft_dirty = false;
   if (v.decorations_dirty) {
@@ -233,7 +292,8 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void Viewport::wheelEvent(QWheelEvent* event) {
-  impl_->camera.zoom(std::pow(kZoomPerWheelStep, event->angleDelta().y() / 120.0));
+  impl_->camera.zoom_at(std::pow(kZoomPerWheelStep, event->angleDelta().y() / 120.0), event->position().x(),
+                        event->position().y(), {std::max(1, width()), std::max(1, height())});
   impl_->fitted.reset();
   update();
 }

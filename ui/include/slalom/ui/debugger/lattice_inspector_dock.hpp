@@ -58,10 +58,14 @@ class LatticeInspectorDock : public QWidget {
   QSpinBox* level_box_;
   QLabel* info_;
   QLabel* image_;
+  QLabel* legend_;
 };
 
 // The slice as an image, `cell_px` pixels per cell, blue (cheap) to red; unreachable cells dark grey.
 // Row 0 at the top is the largest b, so the image reads like the top view.
 QImage cost_slice_image(const CostSlice& slice, int cell_px);
+// The heat map's legend: the colour ramp from 0 to `max_cost_m` with its ends and middle in metres, and
+// the colour of unreachable cells.
+QImage cost_legend_image(double max_cost_m, int width_px);
 
 }  // namespace slalom::ui

@@ -15,9 +15,11 @@
 #include <optional>
 #include <string>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QTableWidget;
+class QToolButton;
 
 namespace slalom::ui {
 
@@ -73,6 +75,8 @@ class SearchDebugger : public QWidget {
 
   QComboBox* heuristic_box_;
   QComboBox* colour_box_;
+  QCheckBox* tree_box_;
+  QToolButton* chart_fold_;
   SearchControls* controls_;
   QLabel* status_;
   QLabel* node_;

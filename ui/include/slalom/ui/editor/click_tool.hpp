@@ -13,12 +13,15 @@ namespace slalom::ui {
 class ClickTool final : public ViewportTool {
  public:
   using Click = std::function<bool(Viewport& view, const QPointF& widget_pos)>;
-  explicit ClickTool(Click click) : click_(std::move(click)) {}
+  using Hover = std::function<void(Viewport& view, const QPointF& widget_pos)>;  // e.g. a preview under the cursor
+  explicit ClickTool(Click click, Hover hover = {}) : click_(std::move(click)), hover_(std::move(hover)) {}
 
   bool mouse_press(Viewport& view, QMouseEvent* event) override;
+  bool mouse_move(Viewport& view, QMouseEvent* event) override;
 
  private:
   Click click_;
+  Hover hover_;
 };
 
 }  // namespace slalom::ui

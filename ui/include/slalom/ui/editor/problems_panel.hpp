@@ -6,6 +6,7 @@
 #include "slalom/scene/course_checks.hpp"
 #include "slalom/scene/document.hpp"
 
+#include <string>
 #include <vector>
 
 namespace slalom::ui {
@@ -19,15 +20,19 @@ class ProblemsPanel : public QListWidget {
   ~ProblemsPanel() override;
 
   const std::vector<scene::Problem>& problems() const { return problems_; }
+  // Files the course names that cannot be read or drawn (the view's), listed first as errors.
+  void set_file_problems(std::vector<std::string> messages);
+  const std::vector<std::string>& file_problems() const { return file_problems_; }
 
  signals:
   void highlighted(const std::vector<scene::ItemRef>& items);
 
  private:
-  void refresh();
+  void refresh(bool force = false);
 
   scene::CourseDocument& document_;
   std::vector<scene::Problem> problems_;
+  std::vector<std::string> file_problems_;
   scene::Notifier<scene::Change>::Subscription on_change_;
 };
 

@@ -9,8 +9,21 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace slalom::ui {
+
+// Where placed and moved items land: on a grid of `step_m` and at headings in steps of `heading_deg`
+// when on, else to the centimetre, so saved coordinates stay readable.
+struct Snap {
+  bool on = false;
+  double step_m = 5.0;
+  double heading_deg = 15.0;
+};
+Eigen::Vector3d snapped(const Eigen::Vector3d& point, const Snap& snap);
+double snapped_heading(double yaw_deg, const Snap& snap);  // unchanged when off
+// The point moved inside the world by at least `margin` from each face (the middle when it is narrower).
+Eigen::Vector3d inside_world(const scene::WorldBounds& world, const Eigen::Vector3d& point, double margin);
 
 // A viewport tool that edits the document. finish() ends an edit in progress (a drag) as a step, so
 // undo, delete or open never meet a half-done transaction.
@@ -24,7 +37,8 @@ class EditorTool : public ViewportTool {
 // ctrl-drag turns a gate or the start about the vertical. A whole drag is one undo step; Esc cancels it.
 class SelectMoveTool : public EditorTool {
  public:
-  explicit SelectMoveTool(scene::CourseDocument& document) : document_(document) {}
+  SelectMoveTool(scene::CourseDocument& document, std::function<Snap()> snap = {})
+      : document_(document), snap_(std::move(snap)) {}
   bool mouse_press(Viewport& view, QMouseEvent* event) override;
   bool mouse_move(Viewport& view, QMouseEvent* event) override;
   bool mouse_release(Viewport& view, QMouseEvent* event) override;
@@ -45,29 +59,49 @@ class SelectMoveTool : public EditorTool {
   };
   std::optional<Eigen::Vector3d> on_drag_plane(const Viewport& view, const QPointF& pos, const Drag& drag) const;
 
+  Snap snap() const { return snap_ ? snap_() : Snap{}; }
+
   scene::CourseDocument& document_;
+  std::function<Snap()> snap_;
   std::optional<Drag> drag_;
 };
 
-// Left click adds an item where the pick ray meets the working height, and selects it.
+// Left click adds an item where the pick ray meets the working height (snapped, kept inside the world),
+// and selects it. Before the click a ghost of the item follows the cursor.
 class AddTool : public EditorTool {
  public:
-  using Make = std::function<std::unique_ptr<scene::Command>(const scene::Course&, const Eigen::Vector3d& point)>;
-  AddTool(scene::CourseDocument& document, scene::ItemRef::Kind kind, std::function<double()> working_height, Make make)
-      : document_(document), kind_(kind), working_height_(std::move(working_height)), make_(std::move(make)) {}
+  using Make = std::function<std::unique_ptr<scene::Command>(const scene::Course&, const Eigen::Vector3d& point,
+                                                             const Snap& snap)>;
+  AddTool(scene::CourseDocument& document, scene::ItemRef::Kind kind, std::function<double()> working_height, Make make,
+          std::function<Snap()> snap = {})
+      : document_(document), kind_(kind), working_height_(std::move(working_height)), make_(std::move(make)),
+        snap_(std::move(snap)) {}
   bool mouse_press(Viewport& view, QMouseEvent* event) override;
+  bool mouse_move(Viewport& view, QMouseEvent* event) override;
+  void finish() override;
+  void deactivate(Viewport& view);  // the tool is put away: its ghost goes
+
+  // Where a click at `pos` adds the item; nullopt when the ray misses the working plane.
+  std::optional<Eigen::Vector3d> placement(const Viewport& view, const QPointF& pos) const;
 
  private:
+  std::unique_ptr<scene::Command> command_at(const Eigen::Vector3d& point) const;
+
   scene::CourseDocument& document_;
   scene::ItemRef::Kind kind_;
   std::function<double()> working_height_;
   Make make_;
+  std::function<Snap()> snap_;
+  Viewport* ghost_view_ = nullptr;  // the view showing the ghost
 };
+
+// Outlines of an item (a gate's ring, a box's edges, a sphere's three great circles) in `rgba`.
+std::vector<Polyline> outline_of(const scene::ItemValue& value, const Eigen::Vector4f& rgba);
 
 // What the add tools add: a gate facing away from the previous gate (or the start), a 20 m box, a 10 m
 // sphere, each centred on the clicked point.
-std::unique_ptr<scene::Command> new_gate_at(const scene::Course& course, const Eigen::Vector3d& point);
-std::unique_ptr<scene::Command> new_box_at(const scene::Course& course, const Eigen::Vector3d& point);
-std::unique_ptr<scene::Command> new_sphere_at(const scene::Course& course, const Eigen::Vector3d& point);
+std::unique_ptr<scene::Command> new_gate_at(const scene::Course& course, const Eigen::Vector3d& point, const Snap& snap);
+std::unique_ptr<scene::Command> new_box_at(const scene::Course& course, const Eigen::Vector3d& point, const Snap& snap);
+std::unique_ptr<scene::Command> new_sphere_at(const scene::Course& course, const Eigen::Vector3d& point, const Snap& snap);
 
 }  // namespace slalom::ui

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -41,6 +42,7 @@ class PlaybackDock : public QWidget {
 
   void set_course(const scene::Course& course, const std::string& course_dir);  // stops any flight
   void start();  // flies the course from the start, paused at time 0 until set_playing(true)
+  void stop();  // ends the flight: nothing of it is drawn any more
   void set_playing(bool playing);
   bool playing() const { return playing_; }
   void set_speed(double times_real_time);  // one of kPlaybackSpeeds
@@ -50,8 +52,13 @@ class PlaybackDock : public QWidget {
   void set_chase(bool chase);
   void set_inject_tool(bool on);
 
-  // The obstacle of the dock's shape and size (sphere radius, box half side) centred here.
-  void inject_at(const Eigen::Vector3d& centre);
+  // The obstacle of the dock's shape and size (sphere radius, box half side) centred here, drawn at once
+  // (also while paused). False: the same obstacle is already placed (a second click queues no duplicate).
+  bool inject_at(const Eigen::Vector3d& centre);
+  // Where a click of the inject tool drops it: onto the flown or planned path under the cursor (within
+  // a few pixels), else at the aircraft's height. nullopt: no flight yet, or the ray misses.
+  std::optional<Eigen::Vector3d> injection_point(const Viewport& view, const QPointF& at) const;
+  std::size_t injected_count() const;  // placed so far, whether the flight has taken them in or not
   // The same, `distance` metres ahead of the shown aircraft along the path it follows.
   bool inject_ahead(double distance);
 
@@ -64,6 +71,7 @@ class PlaybackDock : public QWidget {
 
  private:
   void draw();
+  InjectedShape shape_at(const Eigen::Vector3d& centre) const;
 
   Viewport* viewport_;
   std::function<void()> restore_tool_;
@@ -71,11 +79,14 @@ class PlaybackDock : public QWidget {
   std::string course_dir_;
   std::unique_ptr<FlightWorker> worker_;
   std::optional<FlightSnapshot> snapshot_;
+  std::vector<InjectedShape> placed_;  // injected, not in a snapshot yet: drawn from the click on
   ClickTool tool_;  // the inject tool: drops at the aircraft's height
   double time_ = 0.0;
   bool playing_ = false;
   bool chase_ = false;
   QElapsedTimer clock_;
+  QString notice_;  // a short message in the status line (a refused second click)
+  QElapsedTimer notice_clock_;
 
   QPushButton* play_button_;
   QComboBox* speed_box_;

@@ -47,6 +47,8 @@ struct Camera {
   void pan(double dx_px, double dy_px, const ViewSize& size);
   // Multiply the distance to the target: < 1 moves closer.
   void zoom(double factor);
+  // The same, towards the point under the pixel (x_px, y_px), which stays under it (zoom to the cursor).
+  void zoom_at(double factor, double x_px, double y_px, const ViewSize& size);
 
   // The ray from the eye through a pixel position (continuous coordinates, see ViewSize).
   Ray ray(double x_px, double y_px, const ViewSize& size) const;
@@ -57,5 +59,7 @@ struct Camera {
 // A camera that shows the whole box from the preset's direction: iso (from the south-west, above),
 // top (x right, y up), side (from the south: x right, z up).
 Camera fit_camera(const Eigen::AlignedBox3d& box, ViewPreset preset, double aspect);
+// `view` looking at the box's centre from its own direction, just far enough to show all of it.
+Camera framed(Camera view, const Eigen::AlignedBox3d& box, double aspect);
 
 }  // namespace slalom::ui

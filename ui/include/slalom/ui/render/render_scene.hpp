@@ -4,6 +4,7 @@
 // and the overlays the planners produce. No GL here, so the data is built and tested without a context.
 
 #include "slalom/scene/course.hpp"
+#include "slalom/scene/item_ref.hpp"
 #include "slalom/scene/mesh_import.hpp"
 
 #include <Eigen/Core>
@@ -74,5 +75,9 @@ double grid_spacing(const scene::WorldBounds& world);
 // The course with the meshes and the map its files reference, resolved against `course_dir`. A file that
 // cannot be read is listed in `problems` and left out (meshes then draw as placeholder boxes).
 RenderScene make_render_scene(const scene::Course& course, const std::string& course_dir);
+
+// The box an item of the scene's course occupies (a gate's disc, a shape's bounds, a mesh's triangles or
+// placeholder, the start marker); the item must exist.
+Eigen::AlignedBox3d item_extent(const RenderScene& scene, scene::ItemRef item);
 
 }  // namespace slalom::ui

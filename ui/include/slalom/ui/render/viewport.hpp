@@ -49,6 +49,9 @@ class Viewport : public QOpenGLWidget {
   void set_selection(std::optional<scene::ItemRef> item);
   void set_highlighted(const std::vector<scene::ItemRef>& items);  // problems panel: drawn in warning colour
   void set_overlays(Overlays overlays);
+  // A tool's preview (the item an add tool would place), drawn over the overlays.
+  void set_ghost(std::vector<Polyline> lines);
+  const std::vector<Polyline>& ghost() const;
   // The overlays' aircraft drawn as this mesh (nose +x, length 1, centred), e.g. assets/meshes/aircraft.obj.
   void set_aircraft_mesh(TriangleMesh mesh);
 
@@ -56,6 +59,15 @@ class Viewport : public QOpenGLWidget {
 
   void fit_to_course();
   void set_view(ViewPreset preset);
+  // Keep the view's direction and show the box (grown to a few metres): frame search, frame selection.
+  void frame(const Eigen::AlignedBox3d& box);
+  bool frame_overlays();   // false: no overlay to frame
+  bool frame_selection();  // false: nothing selected
+  std::optional<Eigen::AlignedBox3d> overlays_extent() const;
+  const Overlays& overlays() const;
+  // Files of the course that could not be read or drawn (each message names the file): for the editor.
+  const std::vector<std::string>& scene_problems() const;
+  std::size_t drawn_voxels() const;  // the course map's occupied leaves the view draws
   const Camera& camera() const;
   void set_camera(const Camera& camera);
 
@@ -68,6 +80,7 @@ class Viewport : public QOpenGLWidget {
 
  signals:
   void frame_rendered();
+  void scene_problems_changed();
 
  protected:
   void initializeGL() override;
