@@ -36,7 +36,9 @@ slalom_library_tests(scene slalom_scene)
 find_package(ZLIB REQUIRED)
 slalom_library_tests(app slalom_scene ZLIB::ZLIB)
 if(SLALOM_BUILD_UI)
-  slalom_library_tests(ui slalom_ui)
+  # QtTest's key clicks go through the shortcut map, as a user's keys do (undo from any widget).
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  slalom_library_tests(ui slalom_ui Qt6::Test)
   add_subdirectory(bench)
   # The .deb, unpacked into a temporary prefix; needs the whole build (run after `cmake --build`).
   add_test(NAME installed_deb
