@@ -11,7 +11,7 @@
 #include "slalom/planning/primitive_generator.hpp"
 #include "slalom/scene/analytic_space.hpp"
 
-#include "../support/fig8_scene.hpp"
+#include "fig8_search.hpp"
 #include "../support/random_subgoal.hpp"
 
 #include <algorithm>
@@ -100,19 +100,11 @@ struct Fig8Result {
 };
 
 Fig8Result fig8(const PrimitiveTable& table, LocalHeuristic h) {
-  const test::Fig8Scene scene;
-  scene::AnalyticSpace space(scene::WorldBounds{{-200, -200, 0}, {200, 200, 100}});
-  space.add(scene::BoxShape{scene.wall_min, scene.wall_max});
-  LocalSearchSettings settings;
-  settings.heuristic = h;
-  LocalPlanner planner(table, space, test::fig8_limits(), settings);
-  LocalGoal goal;
-  goal.pose = {scene.goal, 0.0, 0.0};
-  planner.reset(level_start(scene.start.z()), goal);
+  const Fig8Search search(table, h);
   Fig8Result out;
-  out.found = planner.run(StopCondition::after_expansions(test::kFig8MaxExpansions)) == SearchStatus::found;
-  out.expanded = planner.stats().expanded;
-  out.passage = test::fig8_passage(scene, planner.path_points(), planner.path());
+  out.found = search.found();
+  out.expanded = search.planner().stats().expanded;
+  out.passage = search.passage();
   return out;
 }
 

@@ -20,7 +20,7 @@
 #include "slalom/ui/offscreen_context.hpp"
 #include "slalom/ui/search_debugger.hpp"
 
-#include "../support/fig8_scene.hpp"
+#include "fig8_search.hpp"
 
 #include <QGuiApplication>
 #include <QPainter>
@@ -349,26 +349,15 @@ struct Fig8Run {
 };
 
 Fig8Run fig8_run(const PrimitiveTable& table, LocalHeuristic h) {
-  const test::Fig8Scene scene;
-  scene::AnalyticSpace space(scene::WorldBounds{{-200, -200, 0}, {200, 200, 100}});
-  space.add(scene::BoxShape{scene.wall_min, scene.wall_max});
-  LocalSearchSettings settings;
-  settings.heuristic = h;
-  LocalPlanner planner(table, space, test::fig8_limits(), settings);
-  LocalGoal goal;
-  goal.pose = {scene.goal, 0.0, 0.0};
-  AircraftState start;
-  start.position = scene.start;
   Fig8Run r;
   r.heuristic = h;
-  r.time_ms = time_ms([&] {
-    planner.reset(start, goal);
-    r.found = planner.run(StopCondition::after_expansions(test::kFig8MaxExpansions)) == SearchStatus::found;
-  });
-  r.expanded = planner.stats().expanded;
-  r.points = planner.path_points();
-  r.passage = test::fig8_passage(scene, r.points, planner.path());
-  r.length_m = planner.path_length();
+  std::optional<Fig8Search> search;
+  r.time_ms = time_ms([&] { search.emplace(table, h); });
+  r.found = search->found();
+  r.expanded = search->planner().stats().expanded;
+  r.points = search->planner().path_points();
+  r.passage = search->passage();
+  r.length_m = search->planner().path_length();
   return r;
 }
 
