@@ -15,10 +15,10 @@
 #include "slalom/scene/analytic_space.hpp"
 #include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/course_io.hpp"
-#include "slalom/ui/flight_overlays.hpp"
-#include "slalom/ui/local_search_recording.hpp"
-#include "slalom/ui/offscreen_context.hpp"
-#include "slalom/ui/search_debugger.hpp"
+#include "slalom/ui/debugger/local_search_recording.hpp"
+#include "slalom/ui/debugger/search_debugger.hpp"
+#include "slalom/ui/playback/flight_overlays.hpp"
+#include "slalom/ui/render/offscreen_context.hpp"
 
 #include "fig8_search.hpp"
 
