@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -101,7 +102,16 @@ void BudgetGuard::watch() {
   if (wake_.wait_for(lock, grace, [this] { return done_; })) return;
   // The main thread is in a phase that does not look at cancel(): end the run from here.
   write_stderr(command_ + ": " + expiry_message() + "\n");
-  for (const auto& p : outputs_) ::unlink(p.c_str());
+  for (const auto& p : outputs_) {
+    ::unlink(p.c_str());
+    // And the temporary file or folder (safe_file: ".NAME.XXXXXX" beside it) a write may be filling.
+    std::error_code ec;
+    const std::string prefix = "." + p.filename().string() + ".";
+    for (const auto& e : std::filesystem::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() == prefix.size() + 6 && name.starts_with(prefix)) std::filesystem::remove_all(e.path(), ec);
+    }
+  }
   std::fflush(nullptr);
   ::_exit(kExitOutOfBudget);
 }
