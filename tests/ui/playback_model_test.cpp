@@ -13,8 +13,8 @@ using planning::runtime::RuntimeResult;
 RuntimeResult straight_flight() {
   RuntimeResult r;
   for (int i = 0; i <= 10; ++i) r.trajectory.push_back({0.5 * i, {10.0 * i, 0, 50}, 0.0, 0.0, 0.0});
-  r.events = {{PlanEvent::Kind::global_initial, 0.0, true, 100, 1.0}, {PlanEvent::Kind::local_detour, 2.0, true, 50, 1.0},
-              {PlanEvent::Kind::emergency, 4.0, true, 0, 0.5}};
+  r.events = {{PlanEvent::Kind::global_initial, 0.0, true, 100, 1.0, 0}, {PlanEvent::Kind::local_detour, 2.0, true, 50, 1.0, 0},
+              {PlanEvent::Kind::emergency, 4.0, true, 0, 0.5, 0}};
   return r;
 }
 
