@@ -246,7 +246,7 @@ TEST_F(CliHostile, AMeshOrMapThatIsNotARegularFileSaysSo) {
   const fs::path fifo = dir_ / "fifo.obj";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   fs::create_directories(dir_ / "folder.obj");
-  write("garbage.obj", std::string("\x01\x02\x03 not a mesh", 16));
+  write("garbage.obj", std::string("\x01\x02\x03 not a mesh"));
   write("noread.obj", kCubeObj);
   fs::permissions(dir_ / "noread.obj", fs::perms::none);
   struct Target {
