@@ -1,5 +1,7 @@
 #include "slalom/planning/dubins.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cassert>
@@ -16,7 +18,6 @@ namespace slalom::planning {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Arcs within this of zero or of a full turn (unit radius) are zero: rounding must not turn an
 // almost-straight departure into a full loop.
 constexpr double kAngleEps = 1e-9;

@@ -1,5 +1,6 @@
 #include "slalom/planning/dubins_airplane.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
 #include "slalom/planning/dubins.hpp"
 
 #include <algorithm>
@@ -10,8 +11,6 @@
 namespace slalom::planning {
 
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Pose2D horizontal_pose(const Pose& p) { return {p.position.x(), p.position.y(), p.yaw}; }
 

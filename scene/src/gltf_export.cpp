@@ -23,7 +23,7 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-struct TriangleMesh {
+struct ExportMesh {
   std::string name;
   unsigned material = 0;
   std::vector<Vector3d> vertices;
@@ -43,8 +43,8 @@ struct TriangleMesh {
 // Materials, in this order.
 enum Material : unsigned { ground, known_obstacle, unknown_obstacle, gate, start, path, material_count };
 
-TriangleMesh box_mesh(std::string name, const BoxShape& box, unsigned material) {
-  TriangleMesh m{std::move(name), material, {}, {}};
+ExportMesh box_mesh(std::string name, const BoxShape& box, unsigned material) {
+  ExportMesh m{std::move(name), material, {}, {}};
   for (int i = 0; i < 8; ++i)
     m.add({(i & 1) ? box.max.x() : box.min.x(), (i & 2) ? box.max.y() : box.min.y(), (i & 4) ? box.max.z() : box.min.z()});
   m.quad(0, 2, 3, 1);  // bottom
@@ -56,10 +56,10 @@ TriangleMesh box_mesh(std::string name, const BoxShape& box, unsigned material) 
   return m;
 }
 
-TriangleMesh sphere_mesh(std::string name, const SphereShape& s, unsigned material) {
+ExportMesh sphere_mesh(std::string name, const SphereShape& s, unsigned material) {
   constexpr int kRings = 12;
   constexpr int kSegments = 24;
-  TriangleMesh m{std::move(name), material, {}, {}};
+  ExportMesh m{std::move(name), material, {}, {}};
   const unsigned south = m.add(s.center - Vector3d(0, 0, s.radius));
   for (int r = 1; r < kRings; ++r) {
     const double polar = std::numbers::pi * r / kRings;  // from the south pole
@@ -80,7 +80,7 @@ TriangleMesh sphere_mesh(std::string name, const SphereShape& s, unsigned materi
 
 // Rings of `sides` vertices around each point of a polyline, joined into a tube. Frames are carried
 // along by parallel transport so the tube does not twist.
-void tube(TriangleMesh& m, const std::vector<Vector3d>& points, double radius, int sides, bool closed) {
+void tube(ExportMesh& m, const std::vector<Vector3d>& points, double radius, int sides, bool closed) {
   const std::size_t n = points.size();
   const auto tangent = [&](std::size_t i) {
     const Vector3d prev = closed ? points[(i + n - 1) % n] : points[i == 0 ? 0 : i - 1];
@@ -104,8 +104,8 @@ void tube(TriangleMesh& m, const std::vector<Vector3d>& points, double radius, i
     for (int k = 0; k < sides; ++k) m.quad(at(i, k), at(i + 1, k), at(i + 1, k + 1), at(i, k + 1));
 }
 
-TriangleMesh gate_mesh(const Gate& g) {
-  TriangleMesh m{"", gate, {}, {}};
+ExportMesh gate_mesh(const Gate& g) {
+  ExportMesh m{"", gate, {}, {}};
   const Vector3d normal = direction_from_deg(g.yaw_deg, g.pitch_deg);
   const Vector3d u = normal.cross(std::abs(normal.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).normalized();
   const Vector3d v = normal.cross(u);
@@ -119,7 +119,7 @@ TriangleMesh gate_mesh(const Gate& g) {
   return m;
 }
 
-aiMesh* to_ai(const TriangleMesh& m) {
+aiMesh* to_ai(const ExportMesh& m) {
   auto* mesh = new aiMesh;
   mesh->mName = aiString(m.name);
   mesh->mMaterialIndex = m.material;
@@ -151,7 +151,7 @@ aiMaterial* material(const char* name, float r, float g, float b) {
 }
 
 // `m` added to `into`, its indices shifted past `into`'s vertices.
-void append(TriangleMesh& into, const TriangleMesh& m) {
+void append(ExportMesh& into, const ExportMesh& m) {
   const auto base = static_cast<unsigned>(into.vertices.size());
   into.vertices.insert(into.vertices.end(), m.vertices.begin(), m.vertices.end());
   for (const auto& t : m.triangles) into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
@@ -159,19 +159,19 @@ void append(TriangleMesh& into, const TriangleMesh& m) {
 
 // One mesh per material, not per item: assimp's glTF exporter grows its buffer by exact size and copies
 // it for every accessor, so thousands of meshes cost quadratic time (10,000 gates: minutes).
-std::vector<TriangleMesh> course_meshes(const Course& course, std::span<const planning::AircraftState> flown) {
-  std::vector<TriangleMesh> meshes;
+std::vector<ExportMesh> course_meshes(const Course& course, std::span<const planning::AircraftState> flown) {
+  std::vector<ExportMesh> meshes;
   const WorldBounds& w = course.world;
   meshes.push_back(box_mesh("ground", BoxShape{w.min - Vector3d(0, 0, 0.5), Vector3d(w.max.x(), w.max.y(), w.min.z())}, ground));
-  TriangleMesh known{"known obstacles", known_obstacle, {}, {}}, unknown{"unknown obstacles", unknown_obstacle, {}, {}};
+  ExportMesh known{"known obstacles", known_obstacle, {}, {}}, unknown{"unknown obstacles", unknown_obstacle, {}, {}};
   for (const Obstacle& o : course.obstacles) {
-    TriangleMesh& into = o.known ? known : unknown;
+    ExportMesh& into = o.known ? known : unknown;
     if (const auto* box = std::get_if<BoxShape>(&o.shape)) append(into, box_mesh("", *box, into.material));
     else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) append(into, sphere_mesh("", *sphere, into.material));
   }
-  TriangleMesh gates{"gates", gate, {}, {}};
+  ExportMesh gates{"gates", gate, {}, {}};
   for (const Gate& g : course.gates) append(gates, gate_mesh(g));
-  for (TriangleMesh* m : {&known, &unknown, &gates})
+  for (ExportMesh* m : {&known, &unknown, &gates})
     if (!m->triangles.empty()) meshes.push_back(std::move(*m));
   meshes.push_back(sphere_mesh("start", SphereShape{course.start.position, 2.0}, start));
 
@@ -184,7 +184,7 @@ std::vector<TriangleMesh> course_meshes(const Course& course, std::span<const pl
   std::vector<Vector3d> points;
   for (const std::size_t i : douglas_peucker(dense, 0.05)) points.push_back(dense[i]);
   if (points.size() >= 2) {
-    TriangleMesh m{"flown path", path, {}, {}};
+    ExportMesh m{"flown path", path, {}, {}};
     tube(m, points, 0.5, 6, false);
     meshes.push_back(std::move(m));
   }
@@ -194,7 +194,7 @@ std::vector<TriangleMesh> course_meshes(const Course& course, std::span<const pl
 }  // namespace
 
 void write_gltf(const Course& course, std::span<const planning::AircraftState> flown, const std::filesystem::path& out) {
-  const std::vector<TriangleMesh> meshes = course_meshes(course, flown);
+  const std::vector<ExportMesh> meshes = course_meshes(course, flown);
 
   auto scene = std::make_unique<aiScene>();
   scene->mNumMaterials = material_count;

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <thread>
@@ -22,12 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Under AddressSanitizer (the second pass of scripts/test.sh) every tenth course: memory errors show on
-// the same code paths, and sixty flights would take several minutes there.
+// Under AddressSanitizer (the second pass of scripts/test.sh) the first three courses of each model: memory
+// errors show on the same code paths, and sixty flights would take several minutes there.
 #ifdef __SANITIZE_ADDRESS__
-constexpr std::uint32_t kStep = 10;
+constexpr std::size_t kPerModel = 3;
 #else
-constexpr std::uint32_t kStep = 1;
+constexpr std::size_t kPerModel = 60;
 #endif
 constexpr std::uint32_t kCourses = 60;
 // Open defect (issue 12), not a pass: since the issue-12 branches were merged, the F-16 on seed 29 misses
@@ -42,10 +43,13 @@ fs::path course_dir(std::uint32_t seed) {
 
 TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
   std::vector<std::uint32_t> seeds;
-  for (std::uint32_t seed = 1; seed <= kCourses; seed += kStep) seeds.push_back(seed);
   std::vector<slalom::scene::Course> courses;
-  for (const std::uint32_t seed : seeds) {
-    courses.push_back(slalom::test::StressCourseGenerator(seed).make());
+  std::map<std::string, std::size_t> per_model;
+  for (std::uint32_t seed = 1; seed <= kCourses; ++seed) {
+    auto course = slalom::test::StressCourseGenerator(seed).make();
+    if (++per_model[course.aircraft.model] > kPerModel) continue;
+    seeds.push_back(seed);
+    courses.push_back(std::move(course));
     const fs::path dir = course_dir(seed);
     fs::remove_all(dir);
     fs::create_directories(dir);

@@ -40,7 +40,8 @@ TEST(CliManPage, DescribesEveryCommandOfHelp) {
     EXPECT_TRUE(man.find(".BI \"" + name + " ") != std::string::npos || man.find(".BI " + name + "\n") != std::string::npos)
         << "packaging/slalom.1 lacks the command " << name;
   }
-  EXPECT_GE(commands, 5);
+  // render is listed only when the CLI is built with ui/ (the sanitizer pass builds without it).
+  EXPECT_GE(commands, help.find("\n  render") == std::string::npos ? 4 : 5);
 }
 
 }  // namespace

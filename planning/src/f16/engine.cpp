@@ -8,8 +8,8 @@ namespace slalom::planning::f16 {
 namespace {
 
 using Row = std::array<double, 6>;  // altitude = 0, 10,000, ..., 50,000 ft
-constexpr TableAxis kAltitude{0.0, 10000.0};
-constexpr TableAxis kMach{0.0, 0.2};
+constexpr TableAxis kAltitudeAxis{0.0, 10000.0};
+constexpr TableAxis kMachAxis{0.0, 0.2};
 
 // Rows: Mach 0, 0.2, ..., 1.0. Thrust in lbf.
 constexpr std::array<Row, 6> kIdle{{
@@ -67,12 +67,12 @@ double power_rate(double power, double commanded_power) {
 }
 
 double thrust_lbf(double power, double altitude_ft, double mach) {
-  const double military = lookup(kMilitary, kAltitude, altitude_ft, kMach, mach);
+  const double military = lookup(kMilitary, kAltitudeAxis, altitude_ft, kMachAxis, mach);
   if (power < 50.0) {
-    const double idle = lookup(kIdle, kAltitude, altitude_ft, kMach, mach);
+    const double idle = lookup(kIdle, kAltitudeAxis, altitude_ft, kMachAxis, mach);
     return idle + (military - idle) * power / 50.0;
   }
-  const double maximum = lookup(kMaximum, kAltitude, altitude_ft, kMach, mach);
+  const double maximum = lookup(kMaximum, kAltitudeAxis, altitude_ft, kMachAxis, mach);
   return military + (maximum - military) * (power - 50.0) / 50.0;
 }
 

@@ -1,5 +1,6 @@
 #include "slalom/planning/f16/f16_aircraft_model.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
 #include "slalom/planning/f16/trim.hpp"
 
 #include <cmath>
@@ -9,7 +10,6 @@ namespace slalom::planning::f16 {
 namespace {
 
 constexpr double kSamplePeriod = 0.05;  // s
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 // The throttle a steady descent must leave the speed loop to cut (about 2 degrees of flight-path angle).
 constexpr double kDescentThrottleMargin = 0.04;
 

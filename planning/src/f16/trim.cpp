@@ -1,5 +1,6 @@
 #include "slalom/planning/f16/trim.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
 #include "slalom/planning/f16/engine.hpp"
 
 #include <Eigen/Dense>
@@ -12,8 +13,6 @@
 
 namespace slalom::planning::f16 {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Unknowns: throttle, elevator, aileron, rudder (deg), alpha, beta (rad).
 using Unknowns = Eigen::Matrix<double, 6, 1>;
