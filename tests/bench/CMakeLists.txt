@@ -3,7 +3,8 @@ find_package(benchmark QUIET)
 file(GLOB SLALOM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(slalom-bench ${SLALOM_BENCH_SOURCES})
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(slalom-bench PRIVATE slalom_ui slalom_scene slalom_planning slalom_ompl_reference nlohmann_json::nlohmann_json)
+target_link_libraries(slalom-bench PRIVATE slalom_ui slalom_scene slalom_planning slalom_ompl_reference nlohmann_json::nlohmann_json
+                      slalom_version)
 target_compile_definitions(slalom-bench PRIVATE ${SLALOM_TEST_DEFINES})
 
 # tests/ui/paper_page_test.cpp runs `slalom-bench paper --small`.

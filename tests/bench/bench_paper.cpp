@@ -21,6 +21,7 @@
 #include "slalom/ui/render/offscreen_context.hpp"
 
 #include "fig8_search.hpp"
+#include "slalom_version.hpp"
 
 #include <QGuiApplication>
 #include <QPainter>
@@ -234,7 +235,10 @@ std::string table_one_section(const TableOne& t) {
   for (const auto& r : rows)
     s << "| " << r.at("name").get<std::string>() << " | " << fixed(r.at("time_ms_median"), 2) << " | "
       << r.at("suboptimal").get<int>() << " (+" << fixed(100 * r.at("worst_cost_excess").get<double>(), 1) << " %) | "
-      << (r.at("precompute_ms").get<double>() > 0 ? fixed(r.at("precompute_ms"), 1) : "-") << " |\n";
+      << (r.at("precompute_ms").get<double>() > 0 ? fixed(r.at("precompute_ms"), 1)
+          : r.at("name") == "euclidean"          ? "-"
+                                                 : "(shared)")
+      << " |\n";
   const double ratio_nodes = hstar.at("expanded_mean").get<double>() / euclid.at("expanded_mean").get<double>();
   const double ratio_time = hstar.at("time_ms_mean").get<double>() / euclid.at("time_ms_mean").get<double>();
   s << "\n**The paper** shows that the precomputed optimal cost-to-go h* (Dijkstra over a 9x9x9 region of the "
@@ -318,7 +322,9 @@ std::string fig7_section(const Settings& settings, const Figures& figures) {
     << "| G2 | G1 heading | cost h* (m) | cost Euclidean = optimum (m) | expansions h* | expansions Euclidean |\n"
        "|---|---|---:|---:|---:|---:|\n";
   int optimal = 0;
+  double worst_excess = 0.0;
   for (const Fig7Cell& c : cells) {
+    worst_excess = std::max(worst_excess, c.hstar.cost / c.euclid.cost - 1.0);
     s << "| " << c.g2_name << " | " << (c.g1_yaw_deg == 0 ? "east" : "west") << " | " << fixed(c.hstar.cost, 1)
       << " | " << fixed(c.euclid.cost, 1) << " | " << count(static_cast<double>(c.hstar.stats.expanded)) << " | "
       << count(static_cast<double>(c.euclid.stats.expanded)) << " |\n";
@@ -331,7 +337,9 @@ std::string fig7_section(const Settings& settings, const Figures& figures) {
        "comes back through it; G2 behind or above the aircraft costs a further turn or a climb at 45 degrees. h* is "
        "optimal in "
     << optimal << " of " << cells.size()
-    << " cells (the Euclidean A* is the optimum) with far fewer expansions. **Where it differs and why**: the "
+    << " cells (the Euclidean A* is the optimum), the others up to " << fixed(100 * worst_excess, 1)
+    << " % longer (h* is not admissible outside its 9^3 region, Table I), with far fewer expansions. **Where it "
+       "differs and why**: the "
        "paper's start, gate positions and world size are not given, so ours are chosen to show each case; the paper "
        "draws the paths in 3D, we draw them from above (the climb to the raised G2 shows as the straight approach).\n\n";
   return s.str();
@@ -587,7 +595,12 @@ std::string fig9_section(const Settings& settings, const Figures& figures) {
       {QString("best-first, not reached (%1)").arg(greedy.searches - greedy.found), greedy.failed},
       {QString("A*, all (%1, %2 reached)").arg(astar.searches).arg(astar.found), astar_all}};
   const auto near = [](const Histogram::Bins& b) { return share(b, 0, 1); };
-  const auto middle = [](const Histogram::Bins& b) { return share(b, 3, 7); };
+  // The upper edge of the bin holding the median expansion.
+  const auto median_distance = [](const Histogram::Bins& b) {
+    int bin = 0;
+    while (bin < kBins - 1 && share(b, 0, bin) < 0.5) ++bin;
+    return (bin + 1) * kBinWidth;
+  };
 
   std::ostringstream s;
   s << "## Fig. 9: the local planner in the absence of obstacles\n\n"
@@ -611,15 +624,16 @@ std::string fig9_section(const Settings& settings, const Figures& figures) {
     << "**The paper** shows the motion trees for goals of different yaw, all reached with few expansions, and says "
        "more expansions happen near the goal (small heuristic, fine adjustment to enter the goal region) while A* "
        "generates more nodes in the middle of the way. **We get** small trees and near-Dubins paths where the goal "
-       "heading agrees with the way there, but of the searches that reach their goal only "
-    << fixed(100 * near(greedy.reached), 0) << " % of the expansions lie within 0.2 of the start's distance from the "
-       "goal and "
-    << fixed(100 * middle(greedy.reached), 0) << " % between 0.3 and 0.8 of the way (A*: "
-    << fixed(100 * near(astar_all), 0) << " % and " << fixed(100 * middle(astar_all), 0)
-    << " %). **Where it differs and why**: the concentration near the goal is "
-    << (near(greedy.reached) >= middle(greedy.reached) ? "reproduced" : "not reproduced: our best-first search spends "
-        "its expansions part way there, where h2 first disagrees with the goal heading")
-    << ". "
+       "heading agrees with the way there. Of the best-first searches that reach their goal, half the expansions lie "
+       "within "
+    << fixed(median_distance(greedy.reached), 1) << " of the start's distance from the goal (A*: "
+    << fixed(median_distance(astar_all), 1) << "), so they are "
+    << (median_distance(greedy.reached) < median_distance(astar_all) ? "nearer the goal than A*'s, as the paper says"
+                                                                       : "not nearer the goal than A*'s")
+    << "; but only " << fixed(100 * near(greedy.reached), 0)
+    << " % lie within 0.2 of it. **Where it differs and why**: the paper's expansions crowd at the goal region; ours "
+       "crowd some 10-40 m before it, where the search settles the goal heading (h2's Dubins terms change fastest "
+       "there). "
     << (unreached.empty() ? std::string("Every panel's goal is reached")
                           : "The goal of the " + unreached + " degree panel(s) is not reached within the runtime's "
                             "5,000 expansions (greedy h2 keeps refining the approach instead of flying the loop)")
@@ -778,7 +792,8 @@ int run(std::span<const std::string_view> args, bool /*json*/) {
             "2007: its Table I and Figs. 7-10 next to what Slalom Studio gets. Made by one command, "
          << "`slalom-bench paper --out " << settings.out.string()
          << (settings.images.empty() ? "" : " --images " + settings.images) << (settings.small ? " --small" : "")
-         << "` (tests/bench/bench_paper.cpp), on " << utc_now() << " in " << fixed(total_s, 0)
+         << "` (tests/bench/bench_paper.cpp), at "
+         << (*SLALOM_GIT_REVISION ? "git revision " SLALOM_GIT_REVISION : "version " SLALOM_VERSION) << ", on " << utc_now() << " in " << fixed(total_s, 0)
          << " s on a 2-core machine shared with other work (load average " << load_before << " before, "
          << load_average() << " after; times are wall times under that load). Renderer: " << gl
          << ". Our reading of the paper is docs/planner-spec.md; the full benchmarks are in docs/benchmarks.md.\n\n"
