@@ -13,6 +13,7 @@
 #   cpack, dpkg-deb           cmake and dpkg (Essential): the installed_deb test builds and unpacks the .deb;
 #   dpkg-shlibdeps, strip     dpkg-dev and binutils (build-essential): cpack's Depends and stripping
 #   gzip                      gzip (Essential): the build compresses the man page
+#   desktop-file-validate     desktop-file-utils: the installed_deb test checks the menu entry
 #   sh, env, cmake, ctest     the base system and cmake
 set -euo pipefail
 case "${1:-}" in
@@ -29,7 +30,7 @@ packages=(
 if ((with_tests)); then
   # OMPL is the tests' and benchmarks' reference planner, never linked by the product.
   packages+=(
-    libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+    libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth desktop-file-utils
     libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   )
   command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QOpenGLContext>
 #include <QPixmap>
 #include <QSettings>
 #include <QThread>
@@ -13,7 +14,9 @@
 #include "slalom_version.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <malloc.h>
 
 namespace {
@@ -63,6 +66,19 @@ int screenshot(slalom::ui::MainWindow& window, const QString& file, const QStrin
   return 0;
 }
 
+// Qt aborts when it finds no window system, and under the offscreen and minimal platforms the 3D view
+// (a QOpenGLWidget) crashes in Qt 6.4: a user gets a sentence instead. Empty when the studio can open.
+std::string missing_window_system() {
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  const std::string name = platform ? platform : "";
+  if (name.rfind("offscreen", 0) == 0 || name.rfind("minimal", 0) == 0)
+    return "the Qt platform '" + name + "' has no OpenGL windows for the 3D view; unset QT_QPA_PLATFORM";
+  const bool x11 = name.empty() || name.rfind("xcb", 0) == 0;
+  if (x11 && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+    return "no display (DISPLAY is not set); run it on a desktop or under xvfb-run";
+  return "";
+}
+
 }  // namespace
 
 // slalom-studio [COURSE]: the course editor. A course named on the command line is opened; a recovery
@@ -80,7 +96,15 @@ int main(int argc, char** argv) {
   // kernel each time and the page faults cost about as much as drawing (docs/benchmarks.md, Render).
   mallopt(M_MMAP_THRESHOLD, 128 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  if (const std::string why = missing_window_system(); !why.empty()) {
+    std::fprintf(stderr, "slalom-studio: %s (`slalom render` draws courses without one)\n", why.c_str());
+    return 2;
+  }
   QApplication app(argc, argv);
+  if (QOpenGLContext probe; !probe.create()) {
+    std::fprintf(stderr, "slalom-studio: this display offers no OpenGL context for the 3D view\n");
+    return 2;
+  }
   QApplication::setOrganizationName("Slalom Studio");
   QApplication::setApplicationName("slalom-studio");
   QApplication::setApplicationDisplayName("Slalom Studio");

@@ -61,6 +61,22 @@ foreach(line "Type=Application" "Exec=slalom-studio %f" "Icon=slalom-studio")
   endif()
 endforeach()
 
+execute_process(COMMAND desktop-file-validate "${root}/usr/share/applications/slalom-studio.desktop"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "")
+  fail("desktop-file-validate rejects the desktop entry (${rc}):\n${out}")
+endif()
+
+# Without a window system the studio says so and exits 2; it must not crash in the 3D view.
+foreach(platform "offscreen" "")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY QT_QPA_PLATFORM=${platform}
+                          "${root}/usr/bin/slalom-studio"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out TIMEOUT 60)
+  if(NOT rc EQUAL 2 OR NOT out MATCHES "slalom-studio: ")
+    fail("slalom-studio without a display (QT_QPA_PLATFORM='${platform}') exited ${rc}:\n${out}")
+  endif()
+endforeach()
+
 run("${root}/usr/bin/slalom" --version)
 if(NOT out MATCHES "^slalom ${VERSION}")
   fail("slalom --version printed: ${out}")
