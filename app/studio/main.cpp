@@ -1,6 +1,7 @@
 #include "slalom/ui/editor/flight_plan_job.hpp"
 #include "slalom/ui/editor/main_window.hpp"
 #include "slalom/ui/playback/playback_dock.hpp"
+#include "slalom/ui/render/viewport.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -29,7 +30,8 @@ void pump(int ms) {
 }
 
 // --screenshot: the window as a user sees it, at --size, with --dock opened (docs/images, README).
-int screenshot(slalom::ui::MainWindow& window, const QString& file, const QString& size, const QString& dock) {
+int screenshot(slalom::ui::MainWindow& window, const QString& file, const QString& size, const QString& dock,
+               const QString& map) {
   const QStringList wh = size.split('x');
   if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
     std::fprintf(stderr, "slalom-studio: --size: expected WIDTHxHEIGHT, got '%s'\n", qPrintable(size));
@@ -37,6 +39,14 @@ int screenshot(slalom::ui::MainWindow& window, const QString& file, const QStrin
   }
   window.resize(wh[0].toInt(), wh[1].toInt());
   pump(300);
+  // As File > Import OctoMap does it, then framed: a building's floor is a speck in a 600 m world.
+  if (!map.isEmpty()) {
+    if (!window.import_octomap(map)) return 1;
+    Eigen::AlignedBox3d box;
+    for (const auto& v : window.viewport().voxels()) box.extend(v.center.cast<double>());
+    if (!box.isEmpty()) window.viewport().frame(box);
+    pump(300);
+  }
   const QString action = dock == "global"      ? "debug_global_search"
                          : dock == "local"     ? "debug_local_search"
                          : dock == "inspector" ? "inspect_lattice"
@@ -93,7 +103,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Write the window to FILE (PNG) and quit.", "FILE");
   const QCommandLineOption size("size", "With --screenshot: the window's size.", "WxH", "1600x1000");
   const QCommandLineOption dock("dock", "With --screenshot: open global, local, inspector, playback or plan.", "NAME");
-  parser.addOptions({shot, size, dock});
+  const QCommandLineOption map("import-octomap", "With --screenshot: import this OctoMap (.bt) first and frame it.", "FILE");
+  parser.addOptions({shot, size, dock, map});
   parser.process(app);
 
   // A screenshot leaves the user's settings (window layout, recent files) alone.
@@ -104,6 +115,7 @@ int main(int argc, char** argv) {
   window.show();
   const bool recovered = !parser.isSet(shot) && window.offer_recovery();
   if (!recovered && !parser.positionalArguments().isEmpty()) window.open_file(parser.positionalArguments().front());
-  if (parser.isSet(shot)) return screenshot(window, parser.value(shot), parser.value(size), parser.value(dock));
+  if (parser.isSet(shot)) return screenshot(window, parser.value(shot), parser.value(size), parser.value(dock),
+                                           parser.value(map));
   return app.exec();
 }

@@ -130,15 +130,19 @@ std::string global_search_failure(const Course& course, const planning::GlobalPl
 }
 
 std::vector<planning::AircraftState> flown_states(const CourseFlight& flight) {
+  return flown_states(flight.result, flight.limits.speed);
+}
+
+std::vector<planning::AircraftState> flown_states(const planning::runtime::RuntimeResult& result, double speed) {
   std::vector<planning::AircraftState> flown;
-  for (const auto& t : flight.result.trajectory) {
+  for (const auto& t : result.trajectory) {
     planning::AircraftState s;
     s.position = t.position;
     s.yaw = t.yaw;
     s.pitch = t.pitch;
     s.roll = t.roll;
     s.time = t.t;
-    s.speed = flight.limits.speed;
+    s.speed = speed;
     flown.push_back(s);
   }
   return flown;

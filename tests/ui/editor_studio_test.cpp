@@ -18,11 +18,13 @@
 #include <QtTest/QTest>
 
 #include "slalom/scene/course_io.hpp"
+#include "slalom/scene/environment.hpp"
 #include "slalom/ui/editor/flight_plan_job.hpp"
 #include "slalom/ui/editor/problems_panel.hpp"
 #include "slalom/ui/editor/property_panel.hpp"
 #include "slalom/ui/editor/tools.hpp"
 #include "slalom/ui/playback/playback_dock.hpp"
+#include "slalom/ui/playback/playback_timeline.hpp"
 
 namespace slalom::ui {
 namespace {
@@ -159,6 +161,54 @@ TEST_F(StudioTest, ImportedOctomapIsDrawnAndAMissingMapIsAProblem) {
   ASSERT_EQ(w.problems_panel().file_problems().size(), 1u);
   EXPECT_NE(w.problems_panel().file_problems()[0].find("gone.bt"), std::string::npos);
   EXPECT_TRUE(w.problems_panel().item(0)->text().contains("gone.bt"));
+}
+
+// Defect 2: importing a map builds the planner's map at once. geb079 reaches below the default world's
+// origin: it is moved into the view, drawn there at its leaf size, and the planner's map of the course
+// takes it whole. A map larger than the world is clipped, and the import says so (a dialog and Problems).
+TEST_F(StudioTest, ImportingAMapBuildsItThereAndShowsWhatItCannotUse) {
+  MainWindow& w = *window_;
+  ASSERT_TRUE(w.open_file(kDefault));
+  const scene::WorldBounds world = w.document().course().world;
+  ASSERT_TRUE(w.import_octomap(kMap));
+  EXPECT_TRUE(answers_->errors.isEmpty()) << answers_->errors.join("\n").toStdString();
+  ASSERT_TRUE(w.document().course().octomap.has_value());
+  EXPECT_FALSE(w.document().course().octomap->translate.isZero()) << "moved into the world";
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains("Imported geb079.bt")) << w.statusBar()->currentMessage().toStdString();
+  ASSERT_GT(w.viewport().drawn_voxels(), 1000u);
+  double lowest = 1e9;
+  for (const Voxel& v : w.viewport().voxels()) {
+    EXPECT_TRUE(world.contains(v.center.cast<double>()));
+    // At the leaf size: the map's 0.08 m, or a pruned node of 2^k of them.
+    const double leaves = std::log2(v.size / 0.08);
+    EXPECT_NEAR(leaves, std::round(leaves), 1e-5) << v.size;
+    lowest = std::min<double>(lowest, v.center.z());
+  }
+  EXPECT_LT(lowest - world.min.z(), 0.5) << "on the ground";
+  const scene::Environment planned(w.document().course(), SLALOM_SOURCE_DIR "/assets/courses");
+  EXPECT_TRUE(planned.warnings().empty()) << planned.warnings().front();
+  EXPECT_GT(planned.voxel_count(), w.viewport().drawn_voxels()) << "the map is in the planner's world too";
+  w.undo();
+  EXPECT_EQ(w.viewport().drawn_voxels(), 0u);
+
+  // A world smaller than the map (39 m long): clipped, said at once and kept in Problems until undone.
+  scene::Course small = w.document().course();
+  small.world = {{0, 0, 0}, {30, 30, 12}};
+  small.aircraft.min_turn_radius = small.aircraft.min_vertical_turn_radius = 2;
+  small.aircraft.sensor_range = 10;
+  small.start = {{3, 3, 6}, 0, 0};
+  small.gates = {{"G1", {20, 15, 6}, 0, 0, 2}};
+  small.obstacles.clear();
+  scene::save_course(small, path("small.course.json").toStdString());
+  answers_->unsaved = UnsavedChoice::discard;
+  ASSERT_TRUE(w.open_file(path("small.course.json"))) << answers_->errors.join("\n").toStdString();
+  ASSERT_TRUE(w.import_octomap(kMap));
+  ASSERT_EQ(answers_->errors.size(), 1) << answers_->errors.join("\n").toStdString();
+  EXPECT_TRUE(answers_->errors[0].contains("outside the world")) << answers_->errors[0].toStdString();
+  ASSERT_EQ(w.problems_panel().file_problems().size(), 1u);
+  EXPECT_NE(w.problems_panel().file_problems()[0].find("geb079.bt"), std::string::npos);
+  w.undo();
+  EXPECT_TRUE(w.problems_panel().file_problems().empty());
 }
 
 double area(const QWidget& widget) { return static_cast<double>(widget.width()) * widget.height(); }
@@ -430,6 +480,149 @@ TEST_F(StudioTest, PlaybackOverlaysGoWithTheDockAndAfterAnEdit) {
   QTest::qWait(100);  // playback frames that would still draw
   EXPECT_EQ(w.playback().worker(), nullptr);
   EXPECT_EQ(w.viewport().overlays().polylines.size(), w.plan_worker().outcome().overlays.polylines.size());
+}
+
+// Defect 8: an edit without a plan (or with an out-of-date one) ends the playback of the old course and
+// its drawing; a selection does not; Fly Again flies the course as edited.
+TEST_F(StudioTest, AnEditEndsThePlaybackOfTheOldCoursePlanOrNoPlan) {
+  MainWindow& w = *window_;
+  ASSERT_TRUE(w.open_file(kTwoGates));
+  ASSERT_EQ(w.document_plan().state(), scene::PlanState::none);
+  action(w, "fly_and_play_back")->trigger();
+  ASSERT_TRUE(test::wait_until([&] { return w.viewport().overlays().aircraft_position.has_value(); }, 60'000));
+  w.document().set_selection(ItemRef{ItemRef::Kind::gate, 0});
+  QTest::qWait(100);
+  EXPECT_NE(w.playback().worker(), nullptr) << "a selection is no edit: the flight goes on";
+  EXPECT_TRUE(w.viewport().overlays().aircraft_position.has_value());
+
+  w.document().execute(scene::add_gate(w.document().course(), scene::Gate{"", {500, 500, 60}, 0, 0, 8}));
+  QTest::qWait(100);  // playback frames that would still draw
+  EXPECT_EQ(w.playback().worker(), nullptr) << "the flight of the course before the edit ends";
+  EXPECT_FALSE(w.viewport().overlays().aircraft_position.has_value());
+  EXPECT_TRUE(w.viewport().overlays().polylines.empty()) << "no trail, sensor or emergency circle stays";
+  ASSERT_TRUE(w.playback().course().has_value());
+  EXPECT_EQ(w.playback().course()->gates.size(), 3u) << "Fly Again flies the edited course";
+
+  // With a plan made out of date before the playback started, the next edit (an undo) ends it too and
+  // the view goes back to the faded plan.
+  w.undo();
+  plan_and_wait(w);
+  ASSERT_TRUE(w.plan_worker().outcome().ok) << w.plan_worker().outcome().message;
+  const std::size_t plan_lines = w.plan_worker().outcome().overlays.polylines.size();
+  w.document().execute(scene::add_gate(w.document().course(), scene::Gate{"", {500, 500, 60}, 0, 0, 8}));
+  ASSERT_EQ(w.document_plan().state(), scene::PlanState::out_of_date);
+  action(w, "fly_and_play_back")->trigger();
+  ASSERT_TRUE(test::wait_until([&] { return w.viewport().overlays().aircraft_position.has_value(); }, 60'000));
+  w.undo();  // the plan is current again; the flight is of the three-gate course
+  QTest::qWait(100);
+  EXPECT_EQ(w.playback().worker(), nullptr);
+  EXPECT_EQ(w.viewport().overlays().polylines.size(), plan_lines) << "the plan's path, not the playback's circles";
+  EXPECT_EQ(w.document_plan().state(), scene::PlanState::current);
+}
+
+// Defect 1, last part: a flight flown in Fly and Play Back is a plan of the course and revision it flew.
+TEST_F(StudioTest, AFlightFlownInThePlaybackIsThePlanExportWrites) {
+  MainWindow& w = *window_;
+  write_course(path("three.course.json"), 3);
+  ASSERT_TRUE(w.open_file(path("three.course.json")));
+  EXPECT_FALSE(action(w, "export_csv")->isEnabled());
+  action(w, "fly_and_play_back")->trigger();
+  w.playback().set_speed(100);
+  ASSERT_TRUE(test::wait_until([&] { return w.document_plan().state() != scene::PlanState::none; }, kFlightTimeoutMs));
+  ASSERT_EQ(w.document_plan().state(), scene::PlanState::current);
+  const scene::PlannedFlight& flight = *w.document_plan().flight();
+  EXPECT_EQ(flight.origin, "Fly and Play Back");
+  EXPECT_TRUE(flight.complete) << w.playback().status_text().toStdString();
+  EXPECT_EQ(flight.flown.size(), w.playback().snapshot()->flown.trajectory.size());
+  EXPECT_TRUE(status_label().contains("Fly and Play Back")) << status_label().toStdString();
+  EXPECT_TRUE(action(w, "export_csv")->isEnabled());
+
+  ASSERT_TRUE(w.export_mission(scene::ExportFormat::csv, path("played.csv")));
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains("Fly and Play Back")) << w.statusBar()->currentMessage().toStdString();
+  const auto gate_rows = [&](const QString& file) {
+    QFile f(file);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << file.toStdString();
+    QStringList names;
+    for (const QByteArray& line : f.readAll().split('\n')) {
+      const QList<QByteArray> cells = line.split(',');
+      if (cells.size() > 2 && cells[1] == "gate") names << QString::fromLatin1(cells[2]);
+    }
+    return names.join(' ');
+  };
+  EXPECT_EQ(gate_rows(path("played.csv")), "G1 G2 G3");
+  // The export is of the flown path: its last waypoint is where the playback's aircraft ended.
+  const planning::AircraftState last = flight.flown.back();
+  EXPECT_LT((last.position - w.playback().snapshot()->flown.trajectory.back().position).norm(), 1e-9);
+
+  // After closing the playback the view draws the flight as the plan's path; an edit makes it out of date
+  // and Export asks before writing the old flight of three gates.
+  w.findChild<QDockWidget*>("playback_dock")->close();
+  QCoreApplication::processEvents();
+  ASSERT_EQ(w.viewport().overlays().polylines.size(), 1u);
+  EXPECT_EQ(w.viewport().overlays().polylines[0].points.size(), flight.flown.size());
+  w.document().execute(scene::add_gate(w.document().course(), scene::Gate{"", {480, 200, 60}, 0, 0, 10}));
+  EXPECT_EQ(w.document_plan().state(), scene::PlanState::out_of_date);
+  answers_->out_of_date = OutOfDateExportChoice::export_old_plan;
+  ASSERT_TRUE(w.export_mission(scene::ExportFormat::csv, path("old.csv")));
+  EXPECT_EQ(answers_->out_of_date_asked, 1);
+  EXPECT_EQ(gate_rows(path("old.csv")), "G1 G2 G3");
+
+  // A flight cut short is no plan; another course drops the flight.
+  action(w, "fly_and_play_back")->trigger();
+  ASSERT_TRUE(test::wait_until([&] { return w.playback().snapshot().has_value(); }, 60'000));
+  answers_->unsaved = UnsavedChoice::discard;
+  ASSERT_TRUE(w.open_file(kTwoGates));
+  QTest::qWait(100);
+  EXPECT_EQ(w.document_plan().state(), scene::PlanState::none);
+  EXPECT_FALSE(action(w, "export_csv")->isEnabled());
+}
+
+// Defect 6: the replan an injected obstacle causes shows in the playback's counters and on its timeline.
+TEST_F(StudioTest, TheReplanAnInjectionCausesShowsInTheCountersAndOnTheTimeline) {
+  MainWindow& w = *window_;
+  write_course(path("three.course.json"), 3);  // no obstacle: every replan is the injection's
+  ASSERT_TRUE(w.open_file(path("three.course.json")));
+  action(w, "fly_and_play_back")->trigger();
+  PlaybackDock& playback = w.playback();
+  ASSERT_TRUE(test::wait_until([&] { return playback.snapshot() && playback.time() > 5.0; }, 60'000));
+  playback.set_playing(false);
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(playback.status_text().contains("replans 0")) << playback.status_text().toStdString();
+  const auto replan_markers = [&](double after) {
+    return std::count_if(playback.timeline().markers().begin(), playback.timeline().markers().end(), [&](const PlaybackMarker& m) {
+      return m.t >= after && (m.kind == planning::runtime::PlanEvent::Kind::local_detour ||
+                              m.kind == planning::runtime::PlanEvent::Kind::global_replan);
+    });
+  };
+  EXPECT_EQ(replan_markers(0.0), 0);
+
+  // A click of the inject tool on the path ahead of the aircraft, beyond the sensor range.
+  const double injected_at = playback.time();
+  const Eigen::Vector3d here = playback.snapshot()->flown.trajectory.back().position;
+  const Eigen::Vector3d ahead = point_ahead(playback.snapshot()->path, here, 100.0);
+  Viewport& view = w.viewport();
+  view.set_view(ViewPreset::top);
+  const auto at = view.project(ahead);
+  ASSERT_TRUE(at.has_value());
+  playback.set_inject_tool(true);
+  test::click(view, *at);
+  playback.set_inject_tool(false);
+  ASSERT_EQ(playback.injected_count(), 1u);
+
+  playback.set_speed(100);
+  playback.set_playing(true);
+  ASSERT_TRUE(test::wait_until([&] { return playback.worker() && playback.worker()->finished() && !playback.playing(); },
+                               kFlightTimeoutMs));
+  const FlightSnapshot& done = *playback.snapshot();
+  ASSERT_EQ(done.injected.size(), 1u);
+  EXPECT_TRUE(done.injected[0].sensed);
+  EXPECT_GE(done.flown.replans, 1u);
+  EXPECT_TRUE(playback.status_text().contains(QString("replans %1 ").arg(done.flown.replans)))
+      << playback.status_text().toStdString();
+  EXPECT_TRUE(playback.status_text().contains("injected 1 (1 sensed)")) << playback.status_text().toStdString();
+  EXPECT_GE(replan_markers(injected_at), 1) << "the timeline marks the replan after the injection";
+  ASSERT_EQ(playback.timeline().sensing_times().size(), 1u);
+  EXPECT_GE(playback.timeline().sensing_times()[0], injected_at);
 }
 
 // Defect 9: the buttons stay where they are while the status texts change.

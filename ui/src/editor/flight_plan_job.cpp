@@ -53,24 +53,29 @@ PlanJob flight_plan_job() {
     const bool cancelled = stop.cancel != nullptr && stop.cancel->load();
     outcome.ok = !cancelled && flight.result.status == planning::runtime::FlightStatus::ok;
     outcome.message = cancelled ? "planning cancelled" : summary(course, flight);
+    outcome.overlays = flown_overlays(flight.result.trajectory, outcome.ok);
     if (flight.initial_global && !flight.initial_global->waypoints.empty()) {
       Polyline path{{}, kGlobalPath};
       for (const auto& p : flight.initial_global->waypoints) path.points.push_back(p.cast<float>());
-      outcome.overlays.polylines.push_back(std::move(path));
-    }
-    if (!flight.result.trajectory.empty()) {
-      Polyline flown{{}, outcome.ok ? kFlown : kFlownFailed};
-      for (const auto& s : flight.result.trajectory) flown.points.push_back(s.position.cast<float>());
-      outcome.overlays.polylines.push_back(std::move(flown));
-      const auto& last = flight.result.trajectory.back();
-      outcome.overlays.aircraft_position = last.position;
-      outcome.overlays.aircraft_direction = {std::cos(last.pitch) * std::cos(last.yaw),
-                                             std::cos(last.pitch) * std::sin(last.yaw), std::sin(last.pitch)};
+      outcome.overlays.polylines.insert(outcome.overlays.polylines.begin(), std::move(path));  // under the flown path
     }
     if (!cancelled) outcome.flown = scene::flown_states(flight);
     progress(1, "done");
     return outcome;
   };
+}
+
+Overlays flown_overlays(const std::vector<planning::runtime::TrajectorySample>& trajectory, bool ok) {
+  Overlays out;
+  if (trajectory.empty()) return out;
+  Polyline flown{{}, ok ? kFlown : kFlownFailed};
+  for (const auto& s : trajectory) flown.points.push_back(s.position.cast<float>());
+  out.polylines.push_back(std::move(flown));
+  const auto& last = trajectory.back();
+  out.aircraft_position = last.position;
+  out.aircraft_direction = {std::cos(last.pitch) * std::cos(last.yaw), std::cos(last.pitch) * std::sin(last.yaw),
+                            std::sin(last.pitch)};
+  return out;
 }
 
 }  // namespace slalom::ui

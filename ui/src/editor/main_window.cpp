@@ -1,11 +1,14 @@
 #include "slalom/ui/editor/main_window.hpp"
 
+#include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/course_io.hpp"
 #include "slalom/scene/document_paths.hpp"
+#include "slalom/scene/environment.hpp"
 #include "slalom/scene/mesh_import.hpp"
 #include "slalom/scene/octomap_io.hpp"
 #include "slalom/ui/editor/autosave.hpp"
 #include "slalom/ui/editor/course_settings_dialog.hpp"
+#include "slalom/ui/editor/flight_plan_job.hpp"
 #include "slalom/ui/editor/gate_list.hpp"
 #include "slalom/ui/editor/problems_panel.hpp"
 #include "slalom/ui/editor/property_panel.hpp"
@@ -65,6 +68,20 @@ constexpr ExportFormatUi kExportFormats[] = {
     {scene::ExportFormat::kml, "KML (*.kml)", "kml"},
     {scene::ExportFormat::csv, "CSV (*.csv)", "csv"},
     {scene::ExportFormat::gltf, "glTF binary (*.glb);;glTF (*.gltf)", "glb"}};
+
+// Where an imported map goes: its own frame when it lies inside the world (a map made for the course),
+// else on the ground at `target` (the view's centre), moved inside the world where it fits; to the cm.
+Eigen::Vector3d octomap_translation(const scene::OctomapSummary& map, const scene::WorldBounds& world,
+                                    const Eigen::Vector3d& target) {
+  if (world.contains(map.min) && world.contains(map.max)) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d half = (map.max - map.min) / 2.0;
+  Eigen::Vector3d centre(target.x(), target.y(), world.min.z() + half.z());
+  for (int i = 0; i < 3; ++i) {
+    const double lo = world.min[i] + half[i], hi = world.max[i] - half[i];
+    centre[i] = lo <= hi ? std::clamp(centre[i], lo, hi) : (world.min[i] + world.max[i]) / 2.0;
+  }
+  return ((centre - (map.min + map.max) / 2.0) * 100.0).array().round().matrix() / 100.0;
+}
 
 // A new course is ready to fly: a start and one gate ahead of it.
 scene::Course new_course_value() {
@@ -170,14 +187,14 @@ MainWindow::MainWindow(EditorOptions options, QWidget* parent)
     plan_stage_->setText(stage);
   });
   connect(plan_worker_, &PlanWorker::finished, this, &MainWindow::plan_finished);
-  connect(viewport_, &Viewport::scene_problems_changed, this, [this] {
-    problems_panel_->set_file_problems(viewport_->scene_problems());
-  });
-  problems_panel_->set_file_problems(viewport_->scene_problems());
+  connect(viewport_, &Viewport::scene_problems_changed, this, &MainWindow::update_file_problems);
+  update_file_problems();
 
   on_change_ = document_.changed().subscribe([this](const scene::Change&) {
     viewport_->course_changed();
     update_title();
+    update_file_problems();  // a map's build warnings hold while the course keeps that map
+    follow_course_in_playback();
   });
   on_history_ = document_.history().subscribe([this](const scene::HistoryEvent&) {
     update_title();
@@ -273,6 +290,7 @@ void MainWindow::build_docks() {
       if (!visible) restore_tool();
     });
   }
+  connect(playback_, &PlaybackDock::flight_ended, this, &MainWindow::record_playback_flight);
   connect(playback_dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     if (visible || playback_dock_->isVisible()) return;  // hidden behind a tab is still open
     playback_->stop();
@@ -486,6 +504,29 @@ void MainWindow::fly_and_play_back() {
   playback_->set_playing(true);
 }
 
+// A flight flown to its end in the playback is a plan of the course it flew: Export Mission writes it.
+// The playback stops whenever another course is opened, so the flight is of the current document.
+void MainWindow::record_playback_flight() {
+  const auto& flight = playback_->snapshot();
+  const auto& course = playback_->course();
+  if (!flight || !course || flight->flown.trajectory.empty()) return;
+  const bool complete = flight->status == planning::runtime::FlightStatus::ok;
+  plan_overlays_ = flown_overlays(flight->flown.trajectory, complete);  // drawn once the playback is closed
+  plan_.record({*course, scene::flown_states(flight->flown, flight->speed), complete, "Fly and Play Back"},
+               document_.generation());
+  plan_state_->setText(plan_state_text());
+}
+
+// The playback flies a copy of the course: after an edit (or an undo) its flight, trail, sensor and
+// emergency circles are of another course, so they go, plan or no plan; Fly Again flies the course as
+// it is now. A change that leaves the course as flown (a selection) keeps the playback going.
+void MainWindow::follow_course_in_playback() {
+  if (playback_->course() && *playback_->course() == document_.course()) return;
+  const bool flying = playback_->worker() != nullptr;
+  playback_->set_course(document_.course(), course_dir());
+  if (flying) show_plan_overlays();
+}
+
 void MainWindow::show_tool_overlays(Overlays overlays) {
   showing_plan_ = false;
   viewport_->set_overlays(std::move(overlays));
@@ -513,8 +554,6 @@ void MainWindow::plan_state_changed() {
     action->setToolTip(exportable ? tr("The last plan's flown path") : tr("Plan the course first: the mission follows the flown path"));
   }
   plan_state_->setText(plan_state_text());
-  // An edit makes the playback's sensor and emergency circles those of another course: they go.
-  if (state == scene::PlanState::out_of_date && playback_->worker() != nullptr) playback_->stop();
   if (showing_plan_ || state != scene::PlanState::current) show_plan_overlays();
 }
 
@@ -634,7 +673,6 @@ void MainWindow::adopt(scene::Course course, const QString& path, bool saved) {
   document_.reset(std::move(course), saved);
   viewport_->set_course(&document_.course(), course_dir());
   autosave_->set_course_file(file_path_);
-  playback_->set_course(document_.course(), course_dir());  // stops a flight of the old course
   show_plan_overlays();  // the reset dropped the plan: nothing of the old course stays drawn
   viewport_->fit_to_course();
   height_->setValue(document_.course().start.position.z());
@@ -693,7 +731,10 @@ bool MainWindow::save_as(const QString& path) {
   document_.mark_saved();
   autosave_->set_course_file(file_path_);
   autosave_->discard();
-  if (renamed) viewport_->set_course(&document_.course(), course_dir());
+  if (renamed) {
+    viewport_->set_course(&document_.course(), course_dir());
+    if (playback_->worker() == nullptr) playback_->set_course(document_.course(), course_dir());  // Fly Again's folder
+  }
   add_recent(file_path_);
   statusBar()->showMessage(tr("Saved %1").arg(file_path_), 5'000);
   update_title();
@@ -710,6 +751,16 @@ std::string MainWindow::stored_path(const QString& path) const {
   return QDir(QFileInfo(file_path_).absolutePath()).relativeFilePath(absolute).toStdString();
 }
 
+// On the ground where the view looks (its centre), inside the world; the world's middle when the view
+// looks above the horizon.
+Eigen::Vector3d MainWindow::ground_at_view_centre() const {
+  const scene::WorldBounds& world = document_.course().world;
+  const QPointF centre(viewport_->width() / 2.0, viewport_->height() / 2.0);
+  const Eigen::Vector3d middle = (world.min + world.max) / 2.0;
+  const auto ground = viewport_->pick_on_plane(centre, world.min.z());
+  return inside_world(world, ground.value_or(Eigen::Vector3d(middle.x(), middle.y(), world.min.z())), 0.0);
+}
+
 bool MainWindow::import_mesh(const QString& path) {
   finish_tool();
   try {
@@ -720,13 +771,7 @@ bool MainWindow::import_mesh(const QString& path) {
   }
   scene::MeshShape mesh;
   mesh.file = stored_path(path);
-  // On the ground where the view looks (its centre), inside the world; the world's middle when the view
-  // looks above the horizon.
-  const scene::WorldBounds& world = document_.course().world;
-  const QPointF centre(viewport_->width() / 2.0, viewport_->height() / 2.0);
-  const Eigen::Vector3d middle = (world.min + world.max) / 2.0;
-  const auto ground = viewport_->pick_on_plane(centre, world.min.z());
-  mesh.translate = snapped(inside_world(world, ground.value_or(Eigen::Vector3d(middle.x(), middle.y(), world.min.z())), 0.0), snap());
+  mesh.translate = snapped(ground_at_view_centre(), snap());
   document_.execute(scene::add_obstacle(document_.course(), scene::Obstacle{mesh, true}));
   document_.set_selection(
       scene::ItemRef{scene::ItemRef::Kind::obstacle, static_cast<int>(document_.course().obstacles.size()) - 1});
@@ -735,24 +780,69 @@ bool MainWindow::import_mesh(const QString& path) {
 
 bool MainWindow::import_octomap(const QString& path) {
   finish_tool();
+  const QString name = QFileInfo(path).fileName();
+  scene::OctomapSummary summary;
   try {
-    scene::load_octomap_summary(path.toStdString());
+    summary = scene::load_octomap_summary(path.toStdString());
   } catch (const scene::OctomapLoadError& e) {
     options_.prompts.show_error(this, tr("Cannot import OctoMap"), e.what());
     return false;
   }
+  scene::OctomapRef ref{stored_path(path)};
+  ref.translate = octomap_translation(summary, document_.course().world, ground_at_view_centre());
+  // The planner's map is built now, so what it cannot use is said at the import, not at the next Plan.
+  // The map alone: a broken mesh elsewhere in the course is not the map's problem.
+  scene::Course map_only = document_.course();
+  map_only.obstacles.clear();
+  map_only.octomap = ref;
+  std::vector<std::string> warnings;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    warnings = scene::Environment(map_only, course_dir()).warnings();
+  } catch (const std::exception& e) {  // OctomapLoadError, or a map too fine for the voxel budget
+    QApplication::restoreOverrideCursor();
+    options_.prompts.show_error(this, tr("Cannot import OctoMap"),
+                                tr("%1 cannot be the course's map: %2").arg(name, QString::fromStdString(e.what())));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  map_warnings_ = {ref, document_.course().world, warnings};
+
   auto settings = scene::settings_of(document_.course());
-  settings.octomap = scene::OctomapRef{stored_path(path)};
+  settings.octomap = ref;
   document_.execute(std::make_unique<scene::ReplaceSettings>("Import OctoMap", settings));
-  // The view has read the map: what it could not draw is said now, and stays in Problems.
-  if (!viewport_->scene_problems().empty()) {
+  update_file_problems();
+  // What the map builder or the view could not use is said now, and stays in Problems.
+  if (!problems_panel_->file_problems().empty()) {
     QStringList messages;
-    for (const std::string& m : viewport_->scene_problems()) messages << QString::fromStdString(m);
+    for (const std::string& m : problems_panel_->file_problems()) messages << QString::fromStdString(m);
     options_.prompts.show_error(this, tr("OctoMap imported with problems"), messages.join("\n"));
   } else {
-    statusBar()->showMessage(tr("Imported %1").arg(QFileInfo(path).fileName()), 5'000);
+    const QString placed = ref.translate.isZero()
+                               ? tr("in its own frame")
+                               : tr("moved by (%1, %2, %3) m into the view")
+                                     .arg(ref.translate.x(), 0, 'f', 2)
+                                     .arg(ref.translate.y(), 0, 'f', 2)
+                                     .arg(ref.translate.z(), 0, 'f', 2);
+    statusBar()->showMessage(tr("Imported %1: %2 occupied leaves at %3 m, %4")
+                                 .arg(name)
+                                 .arg(summary.occupied_leaves)
+                                 .arg(summary.resolution)
+                                 .arg(placed),
+                             10'000);
   }
   return true;
+}
+
+// Problems of the files the course names: what the view could not read, and what building the map
+// reported at its import, while the course still uses that map in that world.
+void MainWindow::update_file_problems() {
+  std::vector<std::string> problems = viewport_->scene_problems();
+  const scene::Course& c = document_.course();
+  if (map_warnings_ && c.octomap == map_warnings_->map && c.world == map_warnings_->world) {
+    problems.insert(problems.end(), map_warnings_->warnings.begin(), map_warnings_->warnings.end());
+  }
+  problems_panel_->set_file_problems(std::move(problems));
 }
 
 bool MainWindow::offer_recovery() {

@@ -59,6 +59,7 @@ FlightSnapshot FlightSession::snapshot() const {
   s.status = r.status;
   s.reason = r.reason;
   s.time = time();
+  s.speed = model_->limits().speed;
   s.flown.status = r.status;
   s.flown.reason = r.reason;
   s.flown.trajectory = r.trajectory;

@@ -124,6 +124,7 @@ void PlaybackDock::start() {
   worker_.reset();
   snapshot_.reset();
   time_ = 0.0;
+  ended_ = false;
   worker_ = std::make_unique<FlightWorker>(
       [course = *course_, dir = course_dir_] { return std::make_unique<FlightSession>(course, dir); });
   worker_->set_target_time(lookahead(speed()));
@@ -263,6 +264,11 @@ void PlaybackDock::tick() {
     return;
   }
   if (!snapshot_) return;
+  if (!ended_ && worker_->finished() && snapshot_->status != planning::runtime::FlightStatus::running) {
+    ended_ = true;
+    emit flight_ended();
+    if (!worker_) return;  // a receiver stopped the flight
+  }
   const double available = flown_until(*snapshot_);
   if (playing_) time_ = std::min(time_ + speed() * dt, available);
   if (playing_ && worker_->finished() && time_ >= available) set_playing(false);

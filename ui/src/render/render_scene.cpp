@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 namespace slalom::ui {
 
@@ -77,9 +78,15 @@ RenderScene make_render_scene(const scene::Course& course, const std::string& co
     }
   }
   if (course.octomap) {
+    // Placed as the planner's map places it (environment.hpp): turned by yaw_deg, moved by translate,
+    // and only what lies inside the world. The cubes stay axis-aligned, as octovis draws them.
+    const scene::OctomapRef& ref = *course.octomap;
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(ref.yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     try {
-      for (const scene::OctomapLeaf& leaf : scene::load_occupied_leaves(dir / course.octomap->file, kMaxDrawnVoxels).occupied)
-        out.voxels.push_back({leaf.centre.cast<float>(), static_cast<float>(leaf.size)});
+      for (const scene::OctomapLeaf& leaf : scene::load_occupied_leaves(dir / ref.file, kMaxDrawnVoxels).occupied) {
+        const Eigen::Vector3d placed = rotation * leaf.centre + ref.translate;
+        if (course.world.contains(placed)) out.voxels.push_back({placed.cast<float>(), static_cast<float>(leaf.size)});
+      }
     } catch (const std::exception& e) {  // OctomapLoadError names the file
       out.problems.emplace_back(e.what());
     }

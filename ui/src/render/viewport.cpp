@@ -91,10 +91,21 @@ const std::vector<std::string>& Viewport::scene_problems() const { return impl_-
 
 std::size_t Viewport::drawn_voxels() const { return impl_->scene.voxels.size(); }
 
+const std::vector<Voxel>& Viewport::voxels() const { return impl_->scene.voxels; }
+
 void Viewport::course_changed() {
   if (!impl_->course) return;
-  if (referenced_files(*impl_->course) != impl_->scene_files) {
+  const scene::Course& c = *impl_->course;
+  if (referenced_files(c) != impl_->scene_files) {
     set_course(impl_->course, impl_->course_dir);
+    return;
+  }
+  // The map's leaves are placed in the world and clipped to it: moved, or in another world, it is read again.
+  if (c.octomap != impl_->scene.course.octomap || (c.octomap && !(c.world == impl_->scene.course.world))) {
+    impl_->scene = make_render_scene(c, impl_->course_dir);
+    impl_->scene_dirty = true;
+    update();
+    emit scene_problems_changed();
     return;
   }
   impl_->scene.course = *impl_->course;

@@ -59,6 +59,8 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
 
 // The flown trajectory as the mission exporter's samples (mission_export.hpp), at the course's speed.
 std::vector<planning::AircraftState> flown_states(const CourseFlight& flight);
+// The same for any runtime record (the GUI's playback flies step by step), at `speed`.
+std::vector<planning::AircraftState> flown_states(const planning::runtime::RuntimeResult& result, double speed);
 
 // Why a global search found no route, for messages: "stopped after N expansions (T ms) on the leg
 // start -> G1" (the leg from the last gate it got past to the next). Empty for a found route.

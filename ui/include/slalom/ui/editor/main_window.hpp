@@ -162,6 +162,10 @@ class MainWindow : public QMainWindow {
   void finish_tool();
   void restore_tool();
   void plan_finished(bool ok, const QString& message);
+  void record_playback_flight();
+  Eigen::Vector3d ground_at_view_centre() const;
+  void update_file_problems();
+  void follow_course_in_playback();
 
   EditorOptions options_;
   scene::CourseDocument document_;
@@ -169,6 +173,13 @@ class MainWindow : public QMainWindow {
   std::uint64_t planning_generation_ = 0;  // the document generation Plan started from
   std::optional<std::pair<scene::ExportFormat, QString>> export_after_plan_;
   Overlays plan_overlays_;
+  // What building the map reported when it was imported, for that map in that world.
+  struct MapWarnings {
+    scene::OctomapRef map;
+    scene::WorldBounds world;
+    std::vector<std::string> warnings;
+  };
+  std::optional<MapWarnings> map_warnings_;
   bool showing_plan_ = false;  // the view shows plan_overlays_, not a debugger's
   std::unique_ptr<UndoAdapter> undo_;
   Viewport* viewport_;

@@ -24,6 +24,7 @@ struct FlightSnapshot {
   planning::runtime::FlightStatus status = planning::runtime::FlightStatus::running;
   std::string reason;
   double time = 0.0;  // simulated time the runtime has reached
+  double speed = 0.0;  // the aircraft's airspeed (m/s), for exporting the flight
   planning::runtime::RuntimeResult flown;  // trajectory and events (plans are in the fields below)
   std::vector<Eigen::Vector3d> path;       // what the guidance follows now
   std::vector<Eigen::Vector3d> global_route;           // the latest global plan

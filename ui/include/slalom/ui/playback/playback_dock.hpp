@@ -41,6 +41,7 @@ class PlaybackDock : public QWidget {
   ~PlaybackDock() override;
 
   void set_course(const scene::Course& course, const std::string& course_dir);  // stops any flight
+  const std::optional<scene::Course>& course() const { return course_; }  // what start() flies
   void start();  // flies the course from the start, paused at time 0 until set_playing(true)
   void stop();  // ends the flight: nothing of it is drawn any more
   void set_playing(bool playing);
@@ -69,6 +70,11 @@ class PlaybackDock : public QWidget {
 
   void tick();  // the frame timer's work: advance the clock, read the worker, draw
 
+ signals:
+  // Once per flight, when the simulated flight has ended (passed every gate or not): snapshot() holds
+  // the whole flight of course().
+  void flight_ended();
+
  private:
   void draw();
   InjectedShape shape_at(const Eigen::Vector3d& centre) const;
@@ -84,6 +90,7 @@ class PlaybackDock : public QWidget {
   double time_ = 0.0;
   bool playing_ = false;
   bool chase_ = false;
+  bool ended_ = false;  // flight_ended() was emitted for this flight
   QElapsedTimer clock_;
   QString notice_;  // a short message in the status line (a refused second click)
   QElapsedTimer notice_clock_;

@@ -68,6 +68,7 @@ class Viewport : public QOpenGLWidget {
   // Files of the course that could not be read or drawn (each message names the file): for the editor.
   const std::vector<std::string>& scene_problems() const;
   std::size_t drawn_voxels() const;  // the course map's occupied leaves the view draws
+  const std::vector<Voxel>& voxels() const;  // those leaves, placed in the world
   const Camera& camera() const;
   void set_camera(const Camera& camera);
 
