@@ -673,6 +673,7 @@ void MainWindow::adopt(scene::Course course, const QString& path, bool saved) {
   document_.reset(std::move(course), saved);
   viewport_->set_course(&document_.course(), course_dir());
   autosave_->set_course_file(file_path_);
+  playback_->set_course(document_.course(), course_dir());  // stops a flight of the old document, even of an equal course
   show_plan_overlays();  // the reset dropped the plan: nothing of the old course stays drawn
   viewport_->fit_to_course();
   height_->setValue(document_.course().start.position.z());
