@@ -16,6 +16,11 @@ function(slalom_library_tests lib)
   set(target slalom_${lib}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  # GoogleTest and Eigen cost about 2.5 s of CPU each in every test file: parsed once per executable. Not in
+  # the CLI tests: with it GCC 12 raises a false -Warray-bounds on their `std::string(SLALOM_CLI) + ...`.
+  if(NOT lib STREQUAL "app")
+    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense>)
+  endif()
   target_compile_definitions(${target} PRIVATE ${SLALOM_TEST_DEFINES} SLALOM_CLI="$<TARGET_FILE:slalom>")
   add_dependencies(${target} slalom)
   add_test(NAME ${lib} COMMAND ${target} --gtest_color=no)

@@ -11,4 +11,6 @@ target_link_libraries(slalom_ui
          OpenGL::OpenGL OpenGL::EGL)
 # The playback dock draws the aircraft with assets/meshes/aircraft.obj; installed, scene::asset_dir() finds
 # it under the prefix instead.
+# Eigen and the Qt widget headers, parsed once instead of in every file (about 2.5 s and 5 s of CPU each).
+target_precompile_headers(slalom_ui PRIVATE <Eigen/Dense> <QWidget> <QString> <QVBoxLayout> <QLabel> <QTimer>)
 target_compile_definitions(slalom_ui PRIVATE SLALOM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

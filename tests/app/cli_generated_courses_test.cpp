@@ -52,17 +52,9 @@ TEST(CliGeneratedCourses, TwentyCoursesAreFlownByThePointMassModelAndPassTheChec
   EXPECT_GE(replans, 1u);
 }
 
-// Under AddressSanitizer (the second pass of scripts/test.sh) the F-16 flies every fourth course: memory
-// errors show on the same code paths, and the twenty F-16 flights would add two minutes to that pass.
-#ifdef __SANITIZE_ADDRESS__
-constexpr std::uint32_t kF16CourseStep = 4;
-#else
-constexpr std::uint32_t kF16CourseStep = 1;
-#endif
-
 // The same courses and checker tolerances for the F-16, at its measured limits (Rh,min 19 m, mu_max 10 deg).
 TEST(CliGeneratedCourses, TwentyCoursesAreFlownByTheF16AndPassTheChecker) {
-  for (std::uint32_t seed = 1; seed <= kCourses; seed += kF16CourseStep)
+  for (std::uint32_t seed = 1; seed <= kCourses; ++seed)
     fly_and_check(slalom::test::CourseGenerator(seed).make(), "seed" + std::to_string(seed), "f16", slalom::test::FlightLimits::f16());
 }
 

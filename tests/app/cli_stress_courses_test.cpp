@@ -13,7 +13,6 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 #include <string>
 #include <thread>
@@ -23,13 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Under AddressSanitizer (the second pass of scripts/test.sh) the first three courses of each model: memory
-// errors show on the same code paths, and sixty flights would take several minutes there.
-#ifdef __SANITIZE_ADDRESS__
-constexpr std::size_t kPerModel = 3;
-#else
-constexpr std::size_t kPerModel = 60;
-#endif
 constexpr std::uint32_t kCourses = 60;
 // Open defect (issue 12), not a pass: since the issue-12 branches were merged, the F-16 on seed 29 misses
 // G5 four times and finds no come-around clear of the obstacles. Until it is fixed the test holds it to
@@ -43,13 +35,10 @@ fs::path course_dir(std::uint32_t seed) {
 
 TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
   std::vector<std::uint32_t> seeds;
+  for (std::uint32_t seed = 1; seed <= kCourses; ++seed) seeds.push_back(seed);
   std::vector<slalom::scene::Course> courses;
-  std::map<std::string, std::size_t> per_model;
-  for (std::uint32_t seed = 1; seed <= kCourses; ++seed) {
-    auto course = slalom::test::StressCourseGenerator(seed).make();
-    if (++per_model[course.aircraft.model] > kPerModel) continue;
-    seeds.push_back(seed);
-    courses.push_back(std::move(course));
+  for (const std::uint32_t seed : seeds) {
+    courses.push_back(slalom::test::StressCourseGenerator(seed).make());
     const fs::path dir = course_dir(seed);
     fs::remove_all(dir);
     fs::create_directories(dir);
