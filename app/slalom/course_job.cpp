@@ -105,7 +105,9 @@ std::optional<scene::CourseFlight> fly_or_report(const scene::Course& course, co
   try {
     scene::FlightOptions phased = options;
     phased.on_phase = [](const char* phase) { set_phase(phase); };
-    return scene::fly_course(course, std::filesystem::path(course_path).parent_path(), phased);
+    auto flight = scene::fly_course(course, std::filesystem::path(course_path).parent_path(), phased);
+    for (const std::string& w : flight.warnings) err << course_path << ": warning: " << w << "\n";
+    return flight;
   } catch (const scene::MeshImportError& e) {
     err << course_path << ": " << e.what() << "\n";
   } catch (const scene::OctomapLoadError& e) {

@@ -88,7 +88,9 @@ CourseFlight fly_course(const Course& course, const std::filesystem::path& cours
   flight.limits = model->limits();
   const planning::PrimitiveTable table = planning::generate_primitives(*model);
 
-  SensedEnvironment world(Environment(course, course_dir, options.environment));
+  Environment environment(course, course_dir, options.environment);
+  flight.warnings = environment.warnings();
+  SensedEnvironment world(std::move(environment));
 
   planning::runtime::LatticeRoutePlanner global(course.world.min, course.world.max, model->limits(), options.global);
   global.set_cancel(options.cancel);
@@ -212,6 +214,7 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
       {"local", {{"expanded", r.local_expanded}, {"time_ms", r.local_time_ms}, {"plans", r.local_plans.size()}}},
       {"aircraft", {{"model", options.aircraft_model.value_or(course.aircraft.model)}}},
       {"passages", gates},
+      {"warnings", flight.warnings},
       {"events", events},
   };
   return report.dump(2) + "\n";

@@ -42,6 +42,8 @@ struct CourseFlight {
   std::optional<planning::GlobalPlanResult> initial_global;
   // Every global search, found or not, in the order of the runtime's global plan events.
   std::vector<planning::GlobalPlanResult> global_plans;
+  // What building the map had to say that does not stop the flight (an octomap clipped to the world).
+  std::vector<std::string> warnings;
 };
 
 // The aircraft block's limits, as the point-mass model flies them.
