@@ -4,22 +4,26 @@
 # node_modules, no shared/), and runs `bash scripts/run.sh` then `bash scripts/test.sh` there as root in
 # a chroot, timing each. Not part of CI: it downloads a whole Debian and builds twice.
 #
-#   sudo bash scripts/fresh-debian-check.sh [--smoke] [--keep] [ROOT]
+#   sudo bash scripts/fresh-debian-check.sh [--smoke] [--keep] [--reuse] [ROOT]
 #     ROOT     where the root file system goes (default /var/tmp/slalom-fresh-debian; emptied first)
 #     --smoke  stop after debootstrap and what `scripts/deps.sh --test` installs (no builds)
 #     --keep   leave ROOT in place afterwards (it is removed by default)
+#     --reuse  run the two commands in a ROOT an earlier `--smoke --keep` left (a new clone, no debootstrap):
+#              splits the check in two where the machine is busy; the packages there are only deps.sh's
 #
 # The Debian mirror is the one this machine's apt uses, read from /etc/apt at run time.
 set -euo pipefail
 
 smoke=0
 keep=0
+reuse=0
 root=/var/tmp/slalom-fresh-debian
 for arg in "$@"; do
   case "$arg" in
     --smoke) smoke=1 ;;
     --keep) keep=1 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --reuse) reuse=1 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "fresh-debian-check: unknown option $arg" >&2; exit 2 ;;
     *) root="$arg" ;;
   esac
@@ -67,9 +71,14 @@ step() {  # step NAME COMMAND...: runs and times a step, recording the result
   return "$status"
 }
 
-rm -rf --one-file-system "$root"
-mkdir -p "$root"
-step "debootstrap (minbase, bookworm)" debootstrap --variant=minbase bookworm "$root" "$mirror"
+if ((reuse)); then
+  [ -x "$root/usr/bin/apt-get" ] || { echo "fresh-debian-check: --reuse: no root file system in $root" >&2; exit 2; }
+  rm -rf "$root/root/slalom-studio"
+else
+  rm -rf --one-file-system "$root"
+  mkdir -p "$root"
+  step "debootstrap (minbase, bookworm)" debootstrap --variant=minbase bookworm "$root" "$mirror"
+fi
 
 for fs in proc sys dev dev/pts; do
   mkdir -p "$root/$fs"
