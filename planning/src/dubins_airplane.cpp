@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace slalom::planning {
 
@@ -80,6 +81,77 @@ bool fit_arc(const Pose2D& start, const Pose2D& goal, double radius, double leng
   return false;
 }
 
+// The horizontal path stretched to exactly `length` (>= the shortest L): the extra arc, and whole helix
+// turns on the same circle for what is beyond a full turn. Climbing, the turns are at the start; a path
+// whose arc is the goal's descends through them at the end. Rarely (about 1 in 100 pairs: all four arcs'
+// totals jump over the length) no arc fits: one more full turn, longer than `length`.
+void stretch_horizontal(const Pose2D& start, const Pose2D& goal, double radius, double length, double shortest,
+                        DubinsAirplanePath& out) {
+  const double circle = kTwoPi * radius;
+  out.helix_turns = static_cast<int>(std::floor(std::max(length - shortest, 0.0) / circle));
+  const double helix = circle * out.helix_turns;
+  out.lead = arc(start, radius, true, 0.0);
+  out.trail = arc(goal, radius, true, 0.0);
+  if (fit_arc(start, goal, radius, length - helix, out)) {
+    (out.trail.length() > 0 ? out.trail : out.lead).segment_lengths[0] += helix;
+  } else {
+    out.horizontal = shortest_dubins_path(start, goal, radius);
+    out.lead = arc(start, radius, true, helix + circle);
+    ++out.helix_turns;
+  }
+}
+
+// A turn in the vertical plane of travel at radius r from one flight-path angle to another.
+struct ClimbTurn {
+  double ds = 0.0, dz = 0.0, length = 0.0;  // horizontal run, height change, arc length
+  bool left = true;
+};
+
+ClimbTurn climb_turn(double from, double to, double r) {
+  return {r * std::abs(std::sin(to) - std::sin(from)), (to >= from ? r : -r) * (std::cos(from) - std::cos(to)),
+          r * std::abs(to - from), to >= from};
+}
+
+// The height gained at horizontal run s1 by turning from p0 to g, holding g, and turning to p1.
+double held_climb_height(double p0, double p1, double g, double s1, double r) {
+  const ClimbTurn a = climb_turn(p0, g, r), b = climb_turn(g, p1, r);
+  return a.dz + b.dz + (s1 - a.ds - b.ds) * std::tan(g);
+}
+
+// The horizontal run needed to reach dz with g held at +-mu (the sign of the climb), or 0 when none is
+// needed or none helps.
+double run_needed_at_limit(double p0, double p1, double dz, double mu, double r) {
+  const double g = dz >= 0 ? mu : -mu;
+  const ClimbTurn a = climb_turn(p0, g, r), b = climb_turn(g, p1, r);
+  const double straight = (dz - a.dz - b.dz) / std::tan(g);
+  return straight > 0 ? a.ds + straight + b.ds : 0.0;
+}
+
+// The vertical profile from (0, z0, p0) to (s1, z1, p1) that turns at radius r from p0 to a flight-path
+// angle g in [-mu, mu], holds it, and turns to p1 (one of LSL, RSR, LSR, RSL). The height it reaches at s1
+// grows monotonically with g (d z / d g = straight run / cos^2 g), so g is found by bisection. None when
+// even g = +-mu does not reach z1 within s1, or the two turns alone need more than s1.
+std::optional<DubinsPath> held_climb_profile(double z0, double p0, double s1, double z1, double p1, double mu, double r) {
+  // The flight-path angles whose turns fit in s1 (the straight run is >= 0) are an interval in sin g.
+  const double lo = std::min(std::sin(p0), std::sin(p1)), hi = std::max(std::sin(p0), std::sin(p1));
+  if (s1 < r * (hi - lo)) return std::nullopt;
+  double g_lo = std::asin(std::max(std::sin(-mu), 0.5 * (lo + hi - s1 / r)));
+  double g_hi = std::asin(std::min(std::sin(mu), 0.5 * (lo + hi + s1 / r)));
+  const double dz = z1 - z0;
+  constexpr double kTolerance = 1e-7;  // m
+  if (held_climb_height(p0, p1, g_hi, s1, r) < dz - kTolerance || held_climb_height(p0, p1, g_lo, s1, r) > dz + kTolerance)
+    return std::nullopt;
+  for (int i = 0; i < 80 && g_hi - g_lo > 1e-13; ++i) {
+    const double mid = 0.5 * (g_lo + g_hi);
+    (held_climb_height(p0, p1, mid, s1, r) < dz ? g_lo : g_hi) = mid;
+  }
+  const double g = 0.5 * (g_lo + g_hi);
+  const ClimbTurn a = climb_turn(p0, g, r), b = climb_turn(g, p1, r);
+  const double straight = std::max(0.0, s1 - a.ds - b.ds);
+  const DubinsWord word = a.left ? (b.left ? DubinsWord::LSL : DubinsWord::LSR) : (b.left ? DubinsWord::RSL : DubinsWord::RSR);
+  return DubinsPath{{0.0, z0, p0}, r, word, {a.length, straight / std::cos(g), b.length}};
+}
+
 }  // namespace
 
 DubinsAirplaneLength dubins_airplane_length(const Pose& from, const Pose& to, const AircraftLimits& limits) {
@@ -137,30 +209,42 @@ DubinsAirplanePath dubins_airplane_path(const Pose& from, const Pose& to, const 
   const DubinsAirplaneLength reference = dubins_airplane_length(from, to, limits);
   DubinsAirplanePath out;
   out.altitude_case = reference.altitude_case;
-  out.helix_turns = reference.helix_turns;
   out.lead = arc(start, radius, true, 0.0);
   out.horizontal = shortest_dubins_path(start, goal, radius);
   out.trail = arc(goal, radius, true, 0.0);
   const double z0 = from.position.z(), z1 = to.position.z();
-  if (reference.altitude_case != AltitudeCase::low) {
-    const double needed = std::abs(z1 - z0) / std::tan(limits.max_climb);
-    const double helix = kTwoPi * radius * reference.helix_turns;
-    if (fit_arc(start, goal, radius, needed - helix, out)) {
-      // The helix turns on the same circle: climbing, at the start; a path whose arc is the goal's
-      // descends through them at the end.
-      (out.trail.length() > 0 ? out.trail : out.lead).segment_lengths[0] += helix;
-    } else {
-      // Rare (about 1 in 100 medium or high pairs: all four arcs' totals jump over the length): one more
-      // full turn, climbing less steeply than gamma; longer than the reference but flyable.
-      out.lead = arc(start, radius, true, helix + kTwoPi * radius);
-      ++out.helix_turns;
-    }
-  }
+  if (reference.altitude_case != AltitudeCase::low)
+    stretch_horizontal(start, goal, radius, std::abs(z1 - z0) / std::tan(limits.max_climb), reference.horizontal_length, out);
+  out.vertical = even_climb(z0, out.horizontal_length(), z1);
+  if (profile != VerticalProfile::match_pitch) return out;
+
+  // The shortest vertical Dubins path when it keeps within +-mu_max; else turn to a held flight-path
+  // angle and back (a descending gate above the aircraft: climb, then push over to its pitch). When even
+  // mu_max does not reach the height within the horizontal path (the medium and high cases climb at
+  // mu_max all the way, leaving no length for the turns), the horizontal path is stretched by what the
+  // turns need.
+  // Pitches a hair beyond mu_max (an aircraft that overshoots its limit while pulling up) start and end
+  // the held profile at mu_max.
+  const double rv = limits.min_vertical_turn_radius, mu = limits.max_climb;
   const double s1 = out.horizontal_length();
-  out.vertical = even_climb(z0, s1, z1);
-  if (profile == VerticalProfile::match_pitch) {
-    const DubinsPath v = shortest_dubins_path({0.0, z0, from.pitch}, {s1, z1, to.pitch}, limits.min_vertical_turn_radius);
-    if (within_climb_limit(v, limits.max_climb)) out.vertical = v;
+  const DubinsPath v = shortest_dubins_path({0.0, z0, from.pitch}, {s1, z1, to.pitch}, rv);
+  if (within_climb_limit(v, mu)) {
+    out.vertical = v;
+    return out;
+  }
+  const double p0 = std::clamp(from.pitch, -mu, mu), p1 = std::clamp(to.pitch, -mu, mu);
+  if (const auto held = held_climb_profile(z0, p0, s1, z1, p1, mu, rv)) {
+    out.vertical = *held;
+    return out;
+  }
+  const double needed = run_needed_at_limit(p0, p1, z1 - z0, mu, rv);
+  if (needed <= s1) return out;
+  DubinsAirplanePath longer = out;
+  stretch_horizontal(start, goal, radius, needed, reference.horizontal_length, longer);
+  if (const auto held = held_climb_profile(z0, p0, longer.horizontal_length(), z1, p1, mu, rv)) {
+    longer.vertical = *held;
+    if (longer.altitude_case == AltitudeCase::low) longer.altitude_case = AltitudeCase::medium;
+    return longer;
   }
   return out;
 }

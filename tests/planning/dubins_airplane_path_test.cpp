@@ -113,25 +113,49 @@ TEST(DubinsAirplanePath, HighCaseCirclesTheHelixTurnsAndThenSome) {
 }
 
 TEST(DubinsAirplanePath, MatchPitchStartsAndEndsAtThePosesPitches) {
+  // In all three altitude cases, with the point-mass model's 45 degrees and the F-16's 10: the vertical
+  // profile is the shortest vertical Dubins path, or turns to a held flight-path angle within +-mu_max and
+  // back, stretching the horizontal path when the height needs it (a descending pose above the start).
   std::mt19937_64 rng(72);
-  const AircraftLimits limits;
-  int matched = 0;
-  for (int i = 0; i < 300; ++i) {
-    const Pair p = random_pair(rng, limits, AltitudeCase::low);
-    const DubinsAirplanePath path = dubins_airplane_path(p.from, p.to, limits, VerticalProfile::match_pitch);
-    expect_flyable(path, p, limits);
-    EXPECT_GE(path.length(), dubins_airplane_length(p.from, p.to, limits).length - 1e-6);
-    const bool ends_matched = std::abs(path.at(0).pitch - p.from.pitch) < 1e-9 &&
-                              std::abs(path.at(path.length()).pitch - p.to.pitch) < 1e-6;
-    // Else the even climb: the same path as without matching.
-    if (ends_matched) {
-      ++matched;
-    } else {
-      EXPECT_NEAR(path.length(), dubins_airplane_path(p.from, p.to, limits).length(), 1e-9);
+  for (const AircraftLimits limits : {AircraftLimits{}, AircraftLimits{.max_climb = 10 * kDeg}}) {
+    int matched = 0, stretched = 0, pairs = 0;
+    for (const AltitudeCase wanted : {AltitudeCase::low, AltitudeCase::medium, AltitudeCase::high}) {
+      for (int i = 0; i < 200; ++i, ++pairs) {
+        const Pair p = random_pair(rng, limits, wanted);
+        const DubinsAirplanePath path = dubins_airplane_path(p.from, p.to, limits, VerticalProfile::match_pitch);
+        expect_flyable(path, p, limits);
+        const double reference = dubins_airplane_length(p.from, p.to, limits).length;
+        EXPECT_GE(path.length(), reference - 1e-6);
+        const bool ends_matched = std::abs(path.at(0).pitch - p.from.pitch) < 1e-9 &&
+                                  std::abs(path.at(path.length()).pitch - p.to.pitch) < 1e-6;
+        matched += ends_matched ? 1 : 0;
+        const double even = dubins_airplane_path(p.from, p.to, limits).horizontal_length();
+        if (path.horizontal_length() > even + 1e-6) ++stretched;
+        // Else the even climb: the same path as without matching.
+        if (!ends_matched) {
+          EXPECT_NEAR(path.length(), dubins_airplane_path(p.from, p.to, limits).length(), 1e-9);
+        }
+      }
     }
+    SCOPED_TRACE("mu_max " + std::to_string(limits.max_climb / kDeg));
+    // Only goals too near for the two pitch turns at Rv,min = 20 m keep the even climb.
+    EXPECT_GE(matched, pairs * 99 / 100);
+    EXPECT_GE(stretched, pairs / 2);  // the medium and high cases climb at mu_max all the way: no room for turns
   }
-  // Most low-altitude pairs leave room for the pitch transitions at Rv,min = 20 m.
-  EXPECT_GE(matched, 200);
+}
+
+TEST(DubinsAirplanePath, MatchPitchClimbsToADescendingPose) {
+  // The F-16's limits: a gate pitched down (aimed at -10 degrees) 25 m above the aircraft, 110 m away
+  // along a path that needs all of it climbing at 10 degrees: it climbs, then pushes over to -10.
+  const AircraftLimits limits{.min_turn_radius = 19, .min_vertical_turn_radius = 20, .max_climb = 10 * kDeg};
+  const Pair p{{{0, 0, 200}, 0, 5 * kDeg}, {{110, 0, 225}, 0, -10 * kDeg}};
+  const DubinsAirplanePath path = dubins_airplane_path(p.from, p.to, limits, VerticalProfile::match_pitch);
+  expect_flyable(path, p, limits);
+  EXPECT_NEAR(path.at(path.length()).pitch, -10 * kDeg, 1e-6);
+  EXPECT_GT(path.horizontal_length(), 25 / std::tan(limits.max_climb));
+  double highest = -kPi;
+  for (const Pose& pose : path.sample(1.0)) highest = std::max(highest, pose.pitch);
+  EXPECT_NEAR(highest, 10 * kDeg, 1e-6);
 }
 
 }  // namespace

@@ -37,8 +37,11 @@ enum class VerticalProfile : std::uint8_t {
   // At the constant flight-path angle dz / (horizontal length): the Dubins airplane itself, whose length
   // is dubins_airplane_length(). The poses' pitches are ignored.
   even_climb,
-  // Starting and ending at the poses' pitches: a Dubins path of radius Rv,min in the plane (horizontal
-  // arc length, z), used when its flight-path angle stays within +-mu_max, else the even climb.
+  // Starting and ending at the poses' pitches: the shortest Dubins path of radius Rv,min in the plane
+  // (horizontal arc length, z) when its flight-path angle stays within +-mu_max; else turns at Rv,min to a
+  // held flight-path angle within +-mu_max and back (climbing to a descending pose above the start),
+  // with the horizontal path stretched when even mu_max needs more run for the turns (the medium and
+  // high cases); else, when the turns do not fit at all, the even climb.
   match_pitch,
 };
 
