@@ -31,11 +31,6 @@ constexpr std::size_t kPerModel = 3;
 constexpr std::size_t kPerModel = 60;
 #endif
 constexpr std::uint32_t kCourses = 60;
-// Open defect (issue 12), not a pass: since the issue-12 branches were merged, the F-16 on seed 29 misses
-// G5 four times and finds no come-around clear of the obstacles. Until it is fixed the test holds it to
-// the runtime's promise for a gate it cannot fly: the flight ends at once with exit 1, naming the gate.
-// When it flies, this test fails: take the seed off the list.
-const std::set<std::uint32_t> kKnownFailures{29};
 
 fs::path course_dir(std::uint32_t seed) {
   return fs::temp_directory_path() / "slalom-stress-courses" / ("seed" + std::to_string(seed));
@@ -75,11 +70,6 @@ TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
     const auto& course = courses[i];
     SCOPED_TRACE("stress seed " + std::to_string(seeds[i]) + " [" + course.aircraft.model + "]");
     const fs::path out = course_dir(seeds[i]) / "out";
-    if (kKnownFailures.contains(seeds[i])) {
-      EXPECT_EQ(runs[i].exit_code, 1) << runs[i].output;
-      EXPECT_NE(runs[i].output.find("cannot be flown"), std::string::npos) << runs[i].output;
-      continue;
-    }
     EXPECT_EQ(runs[i].exit_code, 0) << runs[i].output;
     const auto limits = course.aircraft.model == "f16" ? slalom::test::FlightLimits::f16()
                                                        : slalom::test::FlightLimits::of(course.aircraft);

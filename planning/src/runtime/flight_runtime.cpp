@@ -375,7 +375,7 @@ bool FlightRuntime::plan_detour(const Blockage& blocked) {
     const auto gate_arc = next_gate_arc();
     if (gate_arc && *gate_arc <= s) {
       const Gate& gate = next_gate_ref();
-      return plan_local(gate_goal(gate), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);
+      return plan_local(gate_goal(gate, 0.5), PlanEvent::Kind::local_gate, *gate_arc, gate.normal);
     }
     const Eigen::Vector3d direction = f_.follower->point_at(s + 1.0) - f_.follower->point_at(s - 1.0);
     LocalGoal goal;
@@ -385,12 +385,22 @@ bool FlightRuntime::plan_detour(const Blockage& blocked) {
   return false;
 }
 
-LocalGoal FlightRuntime::gate_goal(const Gate& gate) const {
-  // Half a turn radius before the gate, on its axis: the straight run from there through the centre
-  // passes the disc well inside and aligned even when the aircraft lags the curve of its approach.
-  const double angle = 0.5 * problem_.align_tolerance;
-  const Eigen::Vector3d before = gate.position - 0.5 * model_->limits().min_turn_radius * gate.normal;
-  return {pose_along(before, gate.normal), 0.4 * gate.radius, angle, angle};
+LocalGoal FlightRuntime::gate_goal(const Gate& gate, double before_rh) const {
+  // On the gate's axis, `before_rh` turn radii before it: the straight run from there through the centre
+  // passes the disc well inside and aligned even when the aircraft lags the curve of its approach. A gate
+  // pitched beyond mu_max (20 degrees for the F-16's 10) is approached at the pitch the aircraft can hold,
+  // within what is left of the alignment tolerance: a goal pitch band that only touches mu_max is reached
+  // by chance.
+  const double align = problem_.align_tolerance, mu = model_->limits().max_climb;
+  const Eigen::Vector3d before = gate.position - before_rh * model_->limits().min_turn_radius * gate.normal;
+  Pose pose = pose_along(before, gate.normal);
+  const double excess = std::abs(pose.pitch) - mu;
+  double pitch_tolerance = 0.5 * align;
+  if (excess > 0) {
+    pose.pitch = std::clamp(pose.pitch, -mu, mu);
+    pitch_tolerance = std::max(0.5 * align - excess, 0.25 * align);
+  }
+  return {pose, 0.4 * gate.radius, 0.5 * align, pitch_tolerance};
 }
 
 void FlightRuntime::refine_gate() {
@@ -410,7 +420,7 @@ void FlightRuntime::refine_gate() {
   const double distance =
       settings_.gate_refine_distance * (f_.gate.refinements == 0 ? 1.0 : kSecondTry) * (missed ? 1.5 : 1.0);
   const Gate& gate = next_gate_ref();
-  const LocalGoal goal = gate_goal(gate);
+  const LocalGoal goal = gate_goal(gate, 0.5);
   const AircraftState now = model_->state();
   if (*gate_arc - f_.follower->progress() > distance &&
       dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length > distance)
@@ -430,7 +440,6 @@ bool FlightRuntime::come_around() {
   const auto t0 = std::chrono::steady_clock::now();
   const Gate& gate = next_gate_ref();
   const double rh = model_->limits().min_turn_radius;
-  const double angle = 0.5 * problem_.align_tolerance;
   const AircraftState start = model_->state();
   AnalyticShotSettings shot_settings;
   shot_settings.control_step = settings_.control_step;
@@ -452,10 +461,9 @@ bool FlightRuntime::come_around() {
       from = model->state();
     }
     for (const double before : {2.0, 3.5, 5.0}) {
-      const Eigen::Vector3d entry = gate.position - before * rh * gate.normal;
+      const LocalGoal goal = gate_goal(gate, before);
       const Eigen::Vector3d beyond = gate.position + 0.5 * rh * gate.normal;
-      if (!known().segment_free(entry, beyond, plan_margin())) continue;
-      const LocalGoal goal{pose_along(entry, gate.normal), 0.4 * gate.radius, angle, angle};
+      if (!known().segment_free(goal.pose.position, beyond, plan_margin())) continue;
       const AnalyticShot shot = fly_analytic_shot(*model_, from, goal, known(), plan_margin(), shot_settings);
       flown += shot.flown.size();
       if (!shot.accepted()) continue;

@@ -185,7 +185,7 @@ class FlightRuntime {
   bool handle_blockage();
   // One local plan past the blockage (a second, further subgoal if the first is not reached); true if one is followed.
   bool plan_detour(const Blockage& blocked);
-  LocalGoal gate_goal(const Gate& gate) const;
+  LocalGoal gate_goal(const Gate& gate, double before_rh) const;
   void refine_gate();
   // Out along the gate axis and back in: a Dubins-airplane path to a pose on the axis before the gate,
   // flown by a copy of the model and checked (clear of known obstacles, passes the gate) before it is
