@@ -96,7 +96,7 @@ ui::Overlays global_search_overlays(const scene::Course& course, const std::stri
   return ui::trace_overlays(player, recorded.positions, {ui::TraceColourBy::f, true, false});
 }
 
-// The local debugger's view: start to the first gate, the motion tree coloured by depth.
+// The local debugger's view: start to the first gate, the motion tree (and its shots) coloured by depth.
 ui::Overlays local_search_overlays(const scene::Course& course, const std::string& course_path,
                                    const scene::FlightOptions& options, double at) {
   const auto query = ui::course_local_query(course, planning::LocalHeuristic::h2);
@@ -104,7 +104,7 @@ ui::Overlays local_search_overlays(const scene::Course& course, const std::strin
   const scene::Environment environment(course, std::filesystem::path(course_path).parent_path(), options.environment);
   const auto model = scene::make_aircraft_model(options.aircraft_model.value_or(course.aircraft.model), course.aircraft);
   const planning::PrimitiveTable table = planning::generate_primitives(*model);
-  ui::LocalSearchRecording recording(table, environment, model->limits(), *query);
+  ui::LocalSearchRecording recording(table, environment, *model, *query);
   seek_fraction(recording.player(), at);
   std::cout << "local search: " << recording.player().counts().expanded << " of "
             << recording.planner().stats().expanded << " expansions\n";

@@ -107,6 +107,31 @@ TEST(DebuggerLocalSearch, NearestNodeIsTheOneUnderTheRay) {
   EXPECT_EQ(f.recording.nearest_node(above, {0, 0, -1}), target);
 }
 
+TEST(DebuggerLocalSearch, WithTheModelItsShotIsANodeDrawnAsTheFlownCurve) {
+  // As the runtime searches: the analytic shot that ends the path is a node of the trace, and the tree
+  // and the path draw the points the model flew along it.
+  Fixture f;
+  LocalSearchRecording recording{f.table, f.space, *f.model, *course_local_query(f.course, planning::LocalHeuristic::h2)};
+  const planning::LocalPlanner& planner = recording.planner();
+  ASSERT_EQ(planner.status(), planning::SearchStatus::found);
+  const planning::AnalyticShot* shot = planner.goal_shot();
+  ASSERT_NE(shot, nullptr);
+  EXPECT_LT(planner.stats().expanded, f.recording.planner().stats().expanded);
+  const std::uint32_t end = planner.path_nodes().back();
+  ASSERT_EQ(recording.curve(end).size(), shot->points.size());
+  ASSERT_GT(shot->points.size(), 10u);
+  for (std::size_t i = 0; i < shot->points.size(); ++i) EXPECT_EQ(recording.curve(end)[i], shot->points[i].cast<float>());
+  recording.player().seek(recording.player().size());
+  const Overlays o = local_search_overlays(recording, LocalColourBy::depth);
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i + 1 < o.segments.size(); i += 2)
+    for (std::size_t k = 0; k + 1 < shot->points.size(); ++k)
+      if (o.segments[i] == shot->points[k].cast<float>() && o.segments[i + 1] == shot->points[k + 1].cast<float>()) ++drawn;
+  EXPECT_EQ(drawn, shot->points.size() - 1);
+  EXPECT_EQ(o.polylines.back().points.back(), shot->points.back().cast<float>());
+  EXPECT_LE((shot->points.back() - f.course.gates[0].position).norm(), 3.0 + 1e-9);
+}
+
 TEST(DebuggerLocalSearchDock, StepsSwitchesHeuristicsAndPicksNodes) {
   test::app();
   Overlays shown;

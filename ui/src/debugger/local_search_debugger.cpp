@@ -80,9 +80,8 @@ void LocalSearchDebugger::set_course(const scene::Course& course, const std::str
   recording_.reset();
   selected_ = TracePlayer::kNoNode;
   environment_ = std::make_unique<scene::Environment>(course, course_dir);
-  const auto model = scene::make_aircraft_model(course.aircraft.model, course.aircraft);
-  table_.emplace(planning::generate_primitives(*model));
-  limits_ = model->limits();
+  model_ = scene::make_aircraft_model(course.aircraft.model, course.aircraft);
+  table_.emplace(planning::generate_primitives(*model_));
   course_ = course;
   refresh();
 }
@@ -105,7 +104,7 @@ bool LocalSearchDebugger::search() {
     return false;
   }
   controls_->set_player(nullptr);
-  recording_ = std::make_unique<LocalSearchRecording>(*table_, *environment_, limits_, *query);
+  recording_ = std::make_unique<LocalSearchRecording>(*table_, *environment_, *model_, *query);
   controls_->set_player(&recording_->player());
   selected_ = TracePlayer::kNoNode;
   {
@@ -177,6 +176,10 @@ void LocalSearchDebugger::refresh() {
                       .arg(m.end.yaw * kRadToDeg, 0, 'f', 1)
                       .arg(m.end.roll * kRadToDeg, 0, 'f', 0)
                       .arg(m.end.pitch * kRadToDeg, 0, 'f', 0);
+    } else if (st.shot != nullptr) {
+      primitive = tr("analytic shot: Dubins-airplane path of %1 m, flown %2 m to the goal region")
+                      .arg(st.shot->path.length(), 0, 'f', 1)
+                      .arg(st.shot->flown_length(), 0, 'f', 1);
     }
     node_->setText(tr("node %1 (%2): (%3, %4, %5) yaw %6 pitch %7 roll %8 deg, t %9 s | g %10 h %11 (h1 %12, h2 %13, "
                       "euclidean %14, reference %15) | parent %16\n%17")
@@ -191,8 +194,8 @@ void LocalSearchDebugger::refresh() {
                        .arg(a.time, 0, 'f', 1)
                        .arg(static_cast<double>(s.g), 0, 'f', 1)
                        .arg(static_cast<double>(s.h), 0, 'f', 1)
-                       .arg(planning::h1_heuristic(st.pose(), goal, limits_), 0, 'f', 1)
-                       .arg(planning::h2_heuristic(st.pose(), goal, limits_), 0, 'f', 1)
+                       .arg(planning::h1_heuristic(st.pose(), goal, model_->limits()), 0, 'f', 1)
+                       .arg(planning::h2_heuristic(st.pose(), goal, model_->limits()), 0, 'f', 1)
                        .arg(planning::euclidean_heuristic(st.pose(), goal), 0, 'f', 1)
                        .arg(static_cast<double>(recording_->reference_length(shown)), 0, 'f', 1)
                        .arg(s.parent == TracePlayer::kNoNode ? tr("none") : QString::number(s.parent))

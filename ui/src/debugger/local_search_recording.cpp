@@ -57,8 +57,20 @@ std::optional<LocalSearchQuery> course_local_query(const scene::Course& course, 
 }
 
 LocalSearchRecording::LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
+                                           const planning::AircraftModel& model, const LocalSearchQuery& query)
+    : LocalSearchRecording(table, space, &model, model.limits(), query) {}
+
+LocalSearchRecording::LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
                                            const planning::AircraftLimits& limits, const LocalSearchQuery& query)
-    : planner_(table, space, limits, query.settings), query_(query), player_(search_with_trace(planner_, query_, time_ms_)) {
+    : LocalSearchRecording(table, space, nullptr, limits, query) {}
+
+LocalSearchRecording::LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
+                                           const planning::AircraftModel* model, const planning::AircraftLimits& limits,
+                                           const LocalSearchQuery& query)
+    : planner_(model != nullptr ? planning::LocalPlanner(table, space, *model, query.settings)
+                                : planning::LocalPlanner(table, space, limits, query.settings)),
+      query_(query),
+      player_(search_with_trace(planner_, query_, time_ms_)) {
   const auto nodes = planner_.nodes();
   positions_.reserve(nodes.size());
   curves_.reserve(nodes.size());

@@ -9,6 +9,7 @@
 #include "slalom/ui/debugger/local_search_recording.hpp"
 #include "slalom/ui/render/render_scene.hpp"
 
+#include "slalom/planning/aircraft_model.hpp"
 #include "slalom/planning/primitive_table.hpp"
 
 #include <functional>
@@ -64,8 +65,8 @@ class LocalSearchDebugger : public QWidget {
   ShowOverlays show_;
   std::optional<scene::Course> course_;
   std::unique_ptr<scene::Environment> environment_;
+  std::unique_ptr<planning::AircraftModel> model_;  // the recording's shots fly it
   std::optional<planning::PrimitiveTable> table_;
-  planning::AircraftLimits limits_;
   std::unique_ptr<LocalSearchRecording> recording_;
   std::uint32_t selected_ = TracePlayer::kNoNode;
   ClickTool pick_tool_;

@@ -31,8 +31,12 @@ std::optional<LocalSearchQuery> course_local_query(const scene::Course& course, 
 
 class LocalSearchRecording {
  public:
-  // Runs the search to the end (found, unreachable or max_expansions). The table and the space are
-  // borrowed and must outlive the recording.
+  // Runs the search to the end (found, unreachable or max_expansions). The table, the space and the
+  // model are borrowed and must outlive the recording. With the model, as the runtime searches: its
+  // analytic shots are nodes of the trace, drawn as the flown curve; with the limits alone, the paper's
+  // primitive-only search.
+  LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
+                       const planning::AircraftModel& model, const LocalSearchQuery& query);
   LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
                        const planning::AircraftLimits& limits, const LocalSearchQuery& query);
   LocalSearchRecording(const LocalSearchRecording&) = delete;
@@ -54,6 +58,10 @@ class LocalSearchRecording {
   std::uint32_t nearest_node(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
 
  private:
+  LocalSearchRecording(const planning::PrimitiveTable& table, const planning::SpaceQuery& space,
+                       const planning::AircraftModel* model, const planning::AircraftLimits& limits,
+                       const LocalSearchQuery& query);
+
   planning::LocalPlanner planner_;
   LocalSearchQuery query_;
   double time_ms_ = 0.0;
