@@ -59,8 +59,10 @@ TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
       workers.emplace_back([&] {
         for (std::size_t i = next++; i < seeds.size(); i = next++) {
           const fs::path dir = course_dir(seeds[i]);
+          // The flights are deterministic; the wall-time watchdog (120 s by default) is for hangs, and on
+          // a shared machine an F-16 course of 5-7 s CPU takes minutes of wall time.
           runs[i] = slalom::test::run_command(std::string(SLALOM_CLI) + " plan " + (dir / "course.json").string() +
-                                              " --out " + (dir / "out").string());
+                                              " --out " + (dir / "out").string() + " --time-limit 3600");
         }
       });
   }
@@ -71,6 +73,7 @@ TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
     SCOPED_TRACE("stress seed " + std::to_string(seeds[i]) + " [" + course.aircraft.model + "]");
     const fs::path out = course_dir(seeds[i]) / "out";
     EXPECT_EQ(runs[i].exit_code, 0) << runs[i].output;
+    if (runs[i].exit_code != 0) continue;  // nothing to check, and the next seeds still are
     const auto limits = course.aircraft.model == "f16" ? slalom::test::FlightLimits::f16()
                                                        : slalom::test::FlightLimits::of(course.aircraft);
     f16 += course.aircraft.model == "f16" ? 1 : 0;
