@@ -10,7 +10,7 @@ AnalyticSpace::AnalyticSpace(const WorldBounds& world) : world_(world) {}
 
 AnalyticSpace::AnalyticSpace(const Course& course, Include include) : world_(course.world) {
   for (const Obstacle& o : course.obstacles) {
-    if (!o.known && include == Include::known) continue;
+    if ((!o.known && include == Include::known) || o.motion) continue;  // fixed shapes only
     if (const auto* box = std::get_if<BoxShape>(&o.shape)) add(*box);
     else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) add(*sphere);
   }

@@ -44,6 +44,7 @@ void check_hoop(const Course& c, std::size_t index, std::vector<Problem>& out) {
                    "the hoop of gate " + g.id + " reaches outside the world", ref});
   }
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    if (c.obstacles[i].motion) continue;  // it moves on; the flight is checked against it in time
     const auto d = distance_to(c.obstacles[i], g.position);
     if (!d || *d == 0.0 || *d >= g.radius) continue;  // inside: validate() says so
     out.push_back({Problem::Severity::warning, field + ".radius",

@@ -79,6 +79,13 @@ inline const std::array<Field<SphereShape>, 2> kSphere{{
     {"radius", &SphereShape::radius, true, kPositive},
 }};
 
+// The plain fields of a motion; its waypoints are an array of points, read and checked beside them.
+inline const std::array<Field<ObstacleMotion>, 2> kMotion{{
+    {"speed", &ObstacleMotion::speed, true, {0.0, 1000.0, true}},
+    {"loop", &ObstacleMotion::loop},
+}};
+inline constexpr std::size_t kMaxWaypoints = 1000;
+
 inline const std::array<Field<MeshShape>, 4> kMesh{{
     {"file", &MeshShape::file, true},
     {"translate", &MeshShape::translate},

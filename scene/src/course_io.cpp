@@ -101,15 +101,16 @@ class Reader {
   }
 
   void vec3(const Json& parent, const std::string& path, std::string_view key, Eigen::Vector3d& out, bool required = false) {
-    const Json* v = member(parent, path, key, required);
-    if (!v) return;
-    const std::string field = join(path, key);
-    if (!v->is_array() || v->size() != 3) {
+    if (const Json* v = member(parent, path, key, required)) vec3_value(*v, join(path, key), out);
+  }
+
+  void vec3_value(const Json& v, const std::string& field, Eigen::Vector3d& out) {
+    if (!v.is_array() || v.size() != 3) {
       error(field, "expected an array of 3 numbers [x, y, z], got " +
-                       (v->is_array() ? "an array of " + std::to_string(v->size()) : a_type(*v)));
+                       (v.is_array() ? "an array of " + std::to_string(v.size()) : a_type(v)));
       return;
     }
-    for (std::size_t i = 0; i < 3; ++i) number_value((*v)[i], field + "[" + std::to_string(i) + "]", out[static_cast<int>(i)]);
+    for (std::size_t i = 0; i < 3; ++i) number_value(v[i], field + "[" + std::to_string(i) + "]", out[static_cast<int>(i)]);
   }
 
   void warning(std::string field, std::string message) {
@@ -166,7 +167,28 @@ Json fields_json(const std::array<fields::Field<T>, N>& table, const T& value) {
   return j;
 }
 
-constexpr std::array<std::string_view, 2> kObstacleExtra{"type", "known"};
+constexpr std::array<std::string_view, 3> kObstacleExtra{"type", "known", "motion"};
+constexpr std::array<std::string_view, 1> kMotionExtra{"waypoints"};
+
+void read_motion(Reader& r, const Json& o, const std::string& f, std::optional<ObstacleMotion>& out) {
+  const Json* m = r.object(o, f, "motion", false);
+  if (!m) return;
+  const std::string path = f + ".motion";
+  ObstacleMotion motion;
+  read_fields(r, *m, path, fields::kMotion, motion, kMotionExtra);
+  if (const Json* w = r.array(*m, path, "waypoints")) {
+    // Bounded before reading: each waypoint is a leg the planner predicts along.
+    if (w->size() > fields::kMaxWaypoints)
+      r.error(path + ".waypoints", std::to_string(w->size()) + " waypoints, more than the " +
+                                       std::to_string(fields::kMaxWaypoints) + " a motion may have");
+    else
+      for (std::size_t i = 0; i < w->size(); ++i)
+        r.vec3_value((*w)[i], path + ".waypoints[" + std::to_string(i) + "]", motion.waypoints.emplace_back());
+  } else if (!m->contains("waypoints")) {
+    r.error(path + ".waypoints", "missing (required)");
+  }
+  out = std::move(motion);
+}
 // The root's members that are not plain fields of Course.
 constexpr std::array<std::string_view, 10> kRootExtra{"format", "version", "world", "aircraft", "start",
                                                       "gates", "obstacles", "octomap", "home", "expect"};
@@ -187,9 +209,12 @@ void read_obstacle(Reader& r, const Json& o, const std::string& f, Obstacle& out
     MeshShape mesh;
     read_fields(r, o, f, fields::kMesh, mesh, kObstacleExtra);
     out.shape = mesh;
+    if (o.contains("motion")) r.error(f + ".motion", "only a box or a sphere can move, not a mesh");
+    return;
   } else if (o.contains("type") && o["type"].is_string()) {
     r.error(f + ".type", "\"" + type + "\" is not an obstacle type (\"box\", \"sphere\" or \"mesh\")");
   }
+  read_motion(r, o, f, out.motion);
 }
 
 // Each element of the array `key` that is an object, read by `read_one(field, element)`.
@@ -366,6 +391,13 @@ Json course_json(const Course& c) {
         },
         o.shape);
     j["known"] = o.known;
+    if (o.motion) {
+      Json m = Json::object();
+      m["waypoints"] = Json::array();
+      for (const Eigen::Vector3d& w : o.motion->waypoints) m["waypoints"].push_back(vec3_json(w));
+      write_fields(m, fields::kMotion, *o.motion);
+      j["motion"] = std::move(m);
+    }
     root["obstacles"].push_back(std::move(j));
   }
   if (c.octomap) root["octomap"] = fields_json(fields::kOctomap, *c.octomap);

@@ -115,7 +115,7 @@ std::string outside_world(const WorldBounds& world, const Eigen::Vector3d& p) {
 std::optional<std::size_t> obstacle_containing(const Course& course, const Eigen::Vector3d& p, bool known) {
   for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
     const Obstacle& o = course.obstacles[i];
-    if (o.known != known) continue;
+    if (o.known != known || o.motion) continue;  // a moving obstacle passes; the flight checks it in time
     const bool inside = std::visit(
         [&](const auto& shape) {
           if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, MeshShape>) return false;
@@ -180,8 +180,8 @@ MapCost estimate_map_cost(const Course& c, const PlanScale& scale) {
   cost.obstacle_voxels.reserve(c.obstacles.size());
   for (const Obstacle& o : c.obstacles) {
     double cells = 0.0;
-    if (o.known) {
-      // In the map's blocks: counted by map_bytes.
+    if (o.known || o.motion) {
+      // In the map's blocks (counted by map_bytes), or not in the map at all.
     } else if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
       cells = clipped_cells(box->min, box->max, c.world, r);
     } else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) {
@@ -258,6 +258,13 @@ std::vector<Problem> validate(const Course& c) {
           else check.limits(f, fields::kMesh, shape, ref);
         },
         c.obstacles[i].shape);
+    if (const auto& m = c.obstacles[i].motion) {
+      check.limits(f + ".motion", fields::kMotion, *m, ref);
+      for (std::size_t k = 0; k < m->waypoints.size(); ++k)
+        for (int a = 0; a < 3; ++a)
+          check.in_limit(f + ".motion.waypoints[" + std::to_string(k) + "][" + std::to_string(a) + "]", m->waypoints[k][a],
+                         fields::Limit{}, ref);
+    }
   }
   if (c.octomap) check.limits("octomap", fields::kOctomap, *c.octomap);
   if (c.home) check.limits("home", fields::kHome, *c.home);
@@ -323,6 +330,13 @@ std::vector<Problem> validate(const Course& c) {
     if (const auto* box = std::get_if<BoxShape>(&shape)) check.min_below_max(f, box->min, box->max, ref);
     else if (const auto* mesh = std::get_if<MeshShape>(&shape); mesh && mesh->file.empty())
       check.error(f + ".file", "a mesh needs a file", ref);
+    if (const auto& m = c.obstacles[i].motion) {
+      if (std::holds_alternative<MeshShape>(shape)) check.error(f + ".motion", "only a box or a sphere can move, not a mesh", ref);
+      if (m->waypoints.empty()) check.error(f + ".motion.waypoints", "a motion needs at least one waypoint", ref);
+      for (std::size_t k = 0; k < m->waypoints.size(); ++k)
+        if (const std::string why = outside_world(c.world, m->waypoints[k]); !why.empty())
+          check.error(f + ".motion.waypoints[" + std::to_string(k) + "]", why, ref);
+    }
   }
 
   if (c.octomap && c.octomap->file.empty()) check.error("octomap.file", "the octomap entry needs a file");

@@ -194,6 +194,7 @@ Environment::Environment(const Course& course, const std::filesystem::path& cour
 
   for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
     const Obstacle& o = course.obstacles[i];
+    if (o.motion) continue;  // not in the map: the runtime senses and predicts it (moving_obstacle.hpp)
     if (const auto* b = std::get_if<BoxShape>(&o.shape); b != nullptr && o.known) {
       map_.add(cells_overlapping(b->min, b->max, r));
       continue;
@@ -367,6 +368,7 @@ MapFootprint estimate_map_footprint(const Course& course, const EnvironmentSetti
   const double reach = std::min(settings.clearance_cap, kMaxCapCells * r) + 2 * r;
   const double block = SparseMap::kBlock * r;
   for (const Obstacle& o : course.obstacles) {
+    if (o.motion) continue;
     Eigen::Vector3d lo, hi;
     if (const auto* b = std::get_if<BoxShape>(&o.shape)) {
       lo = b->min;

@@ -36,6 +36,9 @@ Course random_course(std::mt19937& rng) {
   for (int i = 0; i < 4; ++i) c.gates.push_back({"gate " + std::to_string(i), point(100, 190), 360.0 * u(rng), 20.0 * u(rng) - 10.0, 1.0 + 10.0 * u(rng)});
   c.obstacles.push_back({BoxShape{point(300, 310), point(320, 330)}, true});
   c.obstacles.push_back({SphereShape{point(300, 330), 1e-3 + u(rng)}, false});
+  c.obstacles.push_back({SphereShape{point(300, 330), 1.0 + u(rng)}, false,
+                         ObstacleMotion{{point(0, 190), point(0, 150)}, 0.5 + u(rng), u(rng) < 0.5}});
+  c.obstacles.push_back({BoxShape{point(300, 310), point(320, 330)}, true, ObstacleMotion{{point(10, 150)}, 2.0 * u(rng) + 0.1, true}});
   c.obstacles.push_back({MeshShape{"meshes/tower.obj", point(-5, 5), point(-90, 90), 0.1 + u(rng)}, true});
   c.obstacles.push_back({MeshShape{"../shared/bridge.glb", Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 33.3), 1.0}, false});
   c.octomap = OctomapRef{"maps/site.bt"};
@@ -59,6 +62,28 @@ TEST(CourseIo, RoundTripIsExactForVariedCourses) {
     EXPECT_TRUE(load.problems.empty()) << load.message();
     EXPECT_EQ(serialize_course(*load.course), text);
   }
+}
+
+TEST(CourseIo, AMotionIsReadAsTheDocsWriteItAndAFileWithoutOneIsUnchanged) {
+  auto j = test::valid_course_json();
+  const CourseLoad fixed = parse_course(j.dump());
+  ASSERT_TRUE(fixed.ok()) << fixed.message();
+  for (const Obstacle& o : fixed.course->obstacles) EXPECT_FALSE(o.motion.has_value());
+  EXPECT_EQ(serialize_course(*fixed.course).find("motion"), std::string::npos);  // v1 files stay as they were
+
+  j["obstacles"][1] = nlohmann::ordered_json::parse(R"({ "type": "sphere", "center": [300, 200, 80], "radius": 6, "known": false,
+      "motion": { "waypoints": [[300, 400, 80], [150, 400, 120]], "speed": 1.5, "loop": true } })");
+  const CourseLoad load = parse_course(j.dump());
+  ASSERT_TRUE(load.ok()) << load.message();
+  EXPECT_TRUE(load.problems.empty()) << load.message();
+  const auto& motion = load.course->obstacles[1].motion;
+  ASSERT_TRUE(motion.has_value());
+  EXPECT_EQ(motion->waypoints, (std::vector<Eigen::Vector3d>{{300, 400, 80}, {150, 400, 120}}));
+  EXPECT_EQ(motion->speed, 1.5);
+  EXPECT_TRUE(motion->loop);
+  // A moving obstacle that starts on a gate does not make the gate invalid: it moves on.
+  j["obstacles"][1]["center"] = {300, 100, 60};
+  EXPECT_TRUE(parse_course(j.dump()).ok());
 }
 
 TEST(CourseIo, SaveThenLoadFromFile) {

@@ -110,6 +110,20 @@ TEST(Environment, SenseInsertsUnknownObstaclesWithinRangeOnce) {
   EXPECT_TRUE(env.unsensed().empty());
 }
 
+TEST(Environment, MovingObstaclesAreInNoMapKnownOrNot) {
+  Course c = small_course();
+  const std::size_t voxels = Environment(c, kAssets).voxel_count();
+  // The known sphere and the unknown box start moving: neither is voxelised, nor ever sensed into it.
+  c.obstacles[1].motion = ObstacleMotion{{{40, 30, 15}}, 1.0, false};
+  c.obstacles[2].motion = ObstacleMotion{{{30, 10, 14}}, 1.0, true};
+  Environment env(c, kAssets);
+  EXPECT_TRUE(env.point_free({40, 20, 15}));
+  EXPECT_LT(env.voxel_count(), voxels);
+  EXPECT_EQ(env.unsensed(), (std::vector<std::size_t>{3}));
+  EXPECT_FALSE(env.sense({30, 31, 10}, 5).changed);
+  EXPECT_TRUE(env.point_free({30, 31, 10}));
+}
+
 TEST(Environment, ClearanceIsASafeBoundWithinAVoxelDiagonalOfBruteForce) {
   Environment env(small_course(), kAssets);
   expect_clearance_matches_brute_force(env, 400, 1);

@@ -69,9 +69,20 @@ struct MeshShape {
 
 using ObstacleShape = std::variant<BoxShape, SphereShape, MeshShape>;
 
+// A box or sphere that moves (course-format.md, "motion"): from where the file puts it, in straight lines
+// at `speed` through the waypoints (the positions of a sphere's centre, of a box's centre); with `loop`
+// back to the start and round again, else it stops at the last waypoint.
+struct ObstacleMotion {
+  std::vector<Eigen::Vector3d> waypoints;
+  double speed = 1.0;  // m/s
+  bool loop = false;
+  friend bool operator==(const ObstacleMotion&, const ObstacleMotion&) = default;
+};
+
 struct Obstacle {
   ObstacleShape shape;
   bool known = true;
+  std::optional<ObstacleMotion> motion = std::nullopt;  // none: a fixed obstacle
   friend bool operator==(const Obstacle&, const Obstacle&) = default;
 };
 
