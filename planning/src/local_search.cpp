@@ -42,6 +42,34 @@ bool LocalProblem::primitive_free(const PrimitivePlacement& place, const MotionP
   return space_->segment_free(previous, place.point(m.end.position), settings_.margin);
 }
 
+bool LocalProblem::clear_of_traffic(const PrimitivePlacement& place, const MotionPrimitive& m,
+                                    const AircraftState& from) const {
+  if (traffic_ == nullptr || traffic_->empty()) return true;
+  // The primitive flies at constant speed: a point's time follows its arc length along the chain.
+  const Eigen::Vector3d end = place.point(m.end.position);
+  double total = 0.0;
+  Eigen::Vector3d previous = from.position;
+  for (const Eigen::Vector3d& local : m.middle) {
+    const Eigen::Vector3d p = place.point(local);
+    total += (p - previous).norm();
+    previous = p;
+  }
+  total += (end - previous).norm();
+  const auto clear = [&](const Eigen::Vector3d& p, double arc) {
+    const double t = from.time + (total > 0.0 ? m.duration * arc / total : m.duration);
+    return traffic_->clearance(p, t) > settings_.margin;
+  };
+  double arc = 0.0;
+  previous = from.position;
+  for (const Eigen::Vector3d& local : m.middle) {
+    const Eigen::Vector3d p = place.point(local);
+    arc += (p - previous).norm();
+    previous = p;
+    if (!clear(p, arc)) return false;
+  }
+  return clear(end, total);
+}
+
 bool LocalProblem::shot_due(const State& s) const {
   if (model_ == nullptr || settings_.shot_interval <= 0 || shot_) return false;
   if (expansions_++ % static_cast<std::uint64_t>(settings_.shot_interval) != 0) return false;
@@ -55,14 +83,18 @@ const AnalyticShot* LocalProblem::try_shot(const AircraftState& from) const {
   ++shots_tried_;
   AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin);
   if (!shot.accepted()) return nullptr;
+  if (traffic_ != nullptr && !traffic_->empty())
+    for (const AircraftState& x : shot.flown)
+      if (traffic_->clearance(x.position, x.time) <= settings_.margin) return nullptr;
   shot_ = std::move(shot);
   return &*shot_;
 }
 
 LocalProblem::LocalProblem(const PrimitiveTable& table, const SpaceQuery& space, const AircraftLimits& limits,
                            const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal,
-                           const AircraftModel* model)
-    : table_(&table), space_(&space), limits_(limits), settings_(settings), start_(start), goal_(goal), model_(model) {
+                           const AircraftModel* model, const TrafficPrediction* traffic)
+    : table_(&table), space_(&space), limits_(limits), settings_(settings), start_(start), goal_(goal), model_(model),
+      traffic_(traffic) {
   // A point of a primitive is at most its arc length from the start; 1 % for rounding.
   double longest = 0.0;
   for (int r = 0; r < table.roll_bins().count(); ++r)
@@ -80,7 +112,7 @@ LocalPlanner::LocalPlanner(const PrimitiveTable& table, const SpaceQuery& space,
     : table_(&table), space_(&space), limits_(model.limits()), settings_(settings), model_(&model) {}
 
 void LocalPlanner::reset(const AircraftState& start, const LocalGoal& goal) {
-  problem_ = std::make_unique<LocalProblem>(*table_, *space_, limits_, settings_, start, goal, model_);
+  problem_ = std::make_unique<LocalProblem>(*table_, *space_, limits_, settings_, start, goal, model_, traffic_);
   search_.reset(*problem_, settings_.weights);
 }
 

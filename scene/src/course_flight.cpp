@@ -64,6 +64,27 @@ std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& 
   throw std::invalid_argument("aircraft.model: unknown model '" + model + "' (expected point-mass or f16)");
 }
 
+std::vector<planning::MovingObstacle> moving_obstacles(const Course& course) {
+  std::vector<planning::MovingObstacle> out;
+  for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
+    const Obstacle& o = course.obstacles[i];
+    if (!o.motion) continue;
+    planning::MovingShape shape;
+    Eigen::Vector3d centre;
+    if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) {
+      shape = planning::MovingShape::sphere(sphere->radius);
+      centre = sphere->center;
+    } else if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
+      shape = planning::MovingShape::box(0.5 * (box->max - box->min));
+      centre = 0.5 * (box->min + box->max);
+    } else {
+      continue;  // validate() refuses a moving mesh
+    }
+    out.push_back({i, shape, planning::ObstacleMotion(centre, o.motion->waypoints, o.motion->speed, o.motion->loop), o.known});
+  }
+  return out;
+}
+
 planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning::runtime::SensedWorld& world) {
   planning::runtime::RuntimeProblem problem;
   problem.start.position = course.start.position;
@@ -75,6 +96,7 @@ planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning
   problem.align_tolerance = course.align_tolerance_deg * kDegToRad;
   problem.sensor_range = course.aircraft.sensor_range;
   problem.world = &world;
+  problem.traffic = moving_obstacles(course);
   return problem;
 }
 
@@ -190,6 +212,11 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
     gates.push_back({{"gate", course.gates[p.gate].id}, {"t", p.t}, {"offset", p.offset},
                      {"angle_deg", p.angle / kDegToRad}, {"approach", planning::runtime::to_string(p.approach)},
                      {"misses", p.misses}});
+  // Per moving obstacle: how close the flight came to it, and whether a detour was flown for it.
+  json traffic = json::array();
+  for (const auto& e : r.traffic)
+    traffic.push_back({{"obstacle", e.obstacle}, {"closest_m", std::isfinite(e.closest) ? json(e.closest) : json(nullptr)},
+                       {"closest_t", e.closest_t}, {"detours", e.detours}, {"detoured", e.detours > 0}});
   json report = {
       {"status", planning::runtime::to_string(r.status)},
       {"reason", r.reason},
@@ -213,6 +240,7 @@ std::string flight_report_json(const Course& course, const CourseFlight& flight,
       {"aircraft", {{"model", options.aircraft_model.value_or(course.aircraft.model)}}},
       {"passages", gates},
       {"events", events},
+      {"moving_obstacles", traffic},
   };
   return report.dump(2) + "\n";
 }

@@ -22,6 +22,13 @@ std::vector<double> arc_lengths(const std::vector<Eigen::Vector3d>& points) {
   return arc;
 }
 
+// Every state of a flown stretch keeps `margin` from the moving obstacles as predicted at its time.
+bool clear_of(const TrafficPrediction& traffic, const std::vector<AircraftState>& flown, double margin) {
+  return traffic.empty() || std::all_of(flown.begin(), flown.end(), [&](const AircraftState& x) {
+           return traffic.clearance(x.position, x.time) > margin;
+         });
+}
+
 Pose pose_along(const Eigen::Vector3d& position, const Eigen::Vector3d& direction) {
   return {position, std::atan2(direction.y(), direction.x()), std::asin(std::clamp(direction.normalized().z(), -1.0, 1.0))};
 }
@@ -74,9 +81,13 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   f_ = {};
   model_->reset(problem.start);
   f_.last_sample_time = model_->state().time;
+  f_.traffic = TrafficPrediction(settings_.traffic_drift);
+  for (const MovingObstacle& o : problem_.traffic) result_.traffic.push_back({.obstacle = o.id});
   record_sample();
 
   problem_.world->sense(model_->state().position, problem_.sensor_range);
+  sense_traffic(problem_.traffic, model_->state().position, problem_.sensor_range, model_->state().time, f_.traffic);
+  if (!meet_traffic(model_->state())) return;
   update_emergency();
   if (problem_.gates.empty()) {
     finish(FlightStatus::ok);
@@ -102,6 +113,9 @@ FlightStatus FlightRuntime::step() {
   const Eigen::Vector3d before = model_->state().position;
 
   const bool changed = problem_.world->sense(before, problem_.sensor_range);
+  // Moving obstacles are sensed every step: each sensing corrects their prediction, and the blockage
+  // check below rechecks the predicted track against it, so a detour that no longer holds is replanned.
+  sense_traffic(problem_.traffic, before, problem_.sensor_range, model_->state().time, f_.traffic);
   if (changed) f_.prediction.checked = 0;
   if (changed || model_->state().time - f_.last_emergency_update >= settings_.emergency_period - 1e-9) update_emergency();
   // The path ahead is checked every step, not only when the map changes: an obstacle sensed at the edge of
@@ -117,6 +131,7 @@ FlightStatus FlightRuntime::step() {
     finish(FlightStatus::failed, "collision with a known obstacle");
     return result_.status;
   }
+  if (!meet_traffic(now)) return result_.status;
   if (f_.mode == Mode::emergency) {
     if (now.time >= f_.emergency_end_time) finish(FlightStatus::emergency, result_.reason);
     return result_.status;
@@ -237,7 +252,7 @@ bool FlightRuntime::replan_or_emergency(const std::string& reason) {
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
                                const Eigen::Vector3d& exit_direction, unsigned effort) {
   const auto t0 = std::chrono::steady_clock::now();
-  LocalPlan plan = local_->plan(model_->state(), goal, known(), plan_margin(), effort);
+  LocalPlan plan = local_->plan_in_traffic(model_->state(), goal, known(), plan_margin(), effort, f_.traffic);
   const double ms = elapsed_ms(t0);
   record_event(kind, plan.found, plan.expanded, ms);
   result_.local_time_ms += ms;
@@ -305,13 +320,33 @@ std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {
   const double near = 0.5 * settings_.clearance_margin;
   const double astray = model_->limits().min_turn_radius;
   const double gate_arc = next_gate_arc().value_or(f_.path_arc.back());
+  std::optional<Blockage> trouble;
   for (; p.checked < p.points.size() && p.progress[p.checked] <= gate_arc; ++p.checked) {
     const Eigen::Vector3d& x = p.points[p.checked];
     const double s = p.progress[p.checked];
-    if (known().clearance(x, near) < near) return Blockage{s, s};
-    if (f_.mode == Mode::route && (x - f_.follower->point_at(s)).norm() > astray) return Blockage{s, s, true};
+    if (known().clearance(x, near) < near) {
+      trouble = Blockage{s, s};
+      break;
+    }
+    if (f_.mode == Mode::route && (x - f_.follower->point_at(s)).norm() > astray) {
+      trouble = Blockage{s, s, true};
+      break;
+    }
   }
-  return std::nullopt;
+  // The moving obstacles' predictions change with every sensing: the whole track is checked against them
+  // each step, each point at the time the aircraft will be there, with the same margin (the predictions'
+  // own uncertainty, growing with how far ahead they reach, is part of their clearance).
+  const double now = model_->state().time;
+  for (std::size_t k = 0; !f_.traffic.empty() && k < p.points.size(); ++k) {
+    const double s = p.progress[k];
+    if (s > gate_arc || (trouble && s >= trouble->first)) break;
+    const double t = now + static_cast<double>(k + 1) * dt;
+    if (f_.traffic.clearance(p.points[k], t) < near) {
+      trouble = Blockage{s, s, false, f_.traffic.nearest_id(p.points[k], t)};
+      break;
+    }
+  }
+  return trouble;
 }
 
 std::optional<FlightRuntime::Blockage> FlightRuntime::blocked_ahead() {
@@ -352,7 +387,11 @@ bool FlightRuntime::handle_blockage() {
       if (!blocked) return true;
       if (detours == kMaxDetours) break;
       if (blocked->advisory) f_.mode = Mode::route_kept;
-      if (!plan_detour(*blocked) && !blocked->advisory) break;
+      const bool detoured = plan_detour(*blocked);
+      if (detoured && blocked->moving)
+        for (TrafficEncounter& e : result_.traffic)
+          if (e.obstacle == *blocked->moving) ++e.detours;
+      if (!detoured && !blocked->advisory) break;
     }
   }
   if (!blocked_ahead()) return true;
@@ -458,7 +497,7 @@ bool FlightRuntime::come_around() {
       const LocalGoal goal{pose_along(entry, gate.normal), 0.4 * gate.radius, angle, angle};
       const AnalyticShot shot = fly_analytic_shot(*model_, from, goal, known(), plan_margin(), shot_settings);
       flown += shot.flown.size();
-      if (!shot.accepted()) continue;
+      if (!shot.accepted() || !clear_of(f_.traffic, shot.flown, plan_margin())) continue;
       points.insert(points.end(), shot.points.begin() + 1, shot.points.end());
       points.push_back(gate.position);
       points.push_back(beyond);
@@ -485,6 +524,20 @@ bool FlightRuntime::come_around() {
   follow(std::move(points), std::move(tags));
   f_.mode = Mode::approach;
   f_.gate.approach = GateApproach::come_around;
+  return true;
+}
+
+bool FlightRuntime::meet_traffic(const AircraftState& now) {
+  for (std::size_t i = 0; i < problem_.traffic.size(); ++i) {
+    const MovingObstacle& o = problem_.traffic[i];
+    const double d = o.shape.distance(now.position, o.motion.position_at(now.time));
+    TrafficEncounter& e = result_.traffic[i];
+    if (d < e.closest) e.closest = d, e.closest_t = now.time;
+    if (d <= 0.0) {
+      finish(FlightStatus::failed, "collision with moving obstacle " + std::to_string(o.id));
+      return false;
+    }
+  }
   return true;
 }
 

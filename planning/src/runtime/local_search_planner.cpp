@@ -11,10 +11,16 @@ LocalSearchPlanner::LocalSearchPlanner(const PrimitiveTable& table, const Aircra
 
 LocalPlan LocalSearchPlanner::plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
                                    unsigned effort) {
+  return plan_in_traffic(from, goal, known, margin, effort, TrafficPrediction());
+}
+
+LocalPlan LocalSearchPlanner::plan_in_traffic(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known,
+                                              double margin, unsigned effort, const TrafficPrediction& traffic) {
   const auto t0 = std::chrono::steady_clock::now();
   LocalSearchSettings settings = settings_;
   settings.margin = margin;
   planning::LocalPlanner search(*table_, known, *model_, settings);
+  search.set_traffic(&traffic);
   search.reset(from, goal);
   const SearchStatus status = search.run(StopCondition::after_expansions(max_expansions_ * std::max(effort, 1u)));
   LocalPlan out;

@@ -9,6 +9,7 @@
 #include "slalom/planning/primitive_table.hpp"
 #include "slalom/planning/search/best_first_search.hpp"
 #include "slalom/planning/space_query.hpp"
+#include "slalom/planning/traffic_prediction.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -53,10 +54,13 @@ class LocalProblem {
  public:
   using State = LocalState;
 
-  // `model` (nullptr: no shots) is borrowed.
+  // `model` (nullptr: no shots) and `traffic` (nullptr: no moving obstacles) are borrowed. With traffic,
+  // every primitive point also keeps the margin from the moving obstacles as predicted at the time the
+  // aircraft is there: the node's time (the start's time plus the durations of the primitives that led
+  // there), interpolated along the primitive by arc length.
   LocalProblem(const PrimitiveTable& table, const SpaceQuery& space, const AircraftLimits& limits,
                const LocalSearchSettings& settings, const AircraftState& start, const LocalGoal& goal,
-               const AircraftModel* model = nullptr);
+               const AircraftModel* model = nullptr, const TrafficPrediction* traffic = nullptr);
 
   State start() const { return {start_, nullptr}; }
   bool start_valid() const { return space_->point_free(start_.position); }
@@ -79,7 +83,8 @@ class LocalProblem {
     // all when the nearest obstacle is further (the common case away from obstacles).
     const bool all_free = space_->clearance(s.aircraft.position, reach_) >= reach_;
     for (const MotionPrimitive& m : primitives) {
-      if (all_free || primitive_free(place, m, s.aircraft.position)) sink(State{place.end(m), &m}, m.length);
+      if ((all_free || primitive_free(place, m, s.aircraft.position)) && clear_of_traffic(place, m, s.aircraft))
+        sink(State{place.end(m), &m}, m.length);
     }
   }
 
@@ -88,6 +93,7 @@ class LocalProblem {
 
  private:
   bool primitive_free(const PrimitivePlacement& place, const MotionPrimitive& m, const Eigen::Vector3d& from) const;
+  bool clear_of_traffic(const PrimitivePlacement& place, const MotionPrimitive& m, const AircraftState& from) const;
   // Counts the expansion; true when a shot is due at it (none once one was accepted: the search ends when
   // it expands that goal node, and a second shot would only cost time).
   bool shot_due(const State& s) const;
@@ -101,6 +107,7 @@ class LocalProblem {
   LocalGoal goal_;
   double reach_;  // radius around a start holding every primitive point, plus the margin
   const AircraftModel* model_;
+  const TrafficPrediction* traffic_;
   // The search calls for_each_successor once per expansion: the shot schedule and the accepted shot (a
   // state points to it) are per-query bookkeeping of that const call.
   mutable std::uint64_t expansions_ = 0;
@@ -137,6 +144,8 @@ class LocalPlanner {
   std::uint64_t shots_tried() const { return problem_ ? problem_->shots_tried() : 0; }
   // The analytic shot that ends the found path, if one does.
   const AnalyticShot* goal_shot() const;
+  // Moving obstacles to keep clear of in space and time (nullptr: none), borrowed, from the next reset() on.
+  void set_traffic(const TrafficPrediction* traffic) { traffic_ = traffic; }
   // Record events into `trace` (nullptr: none) from the next reset() on.
   void set_trace(SearchTrace* trace) { search_.set_trace(trace); }
 
@@ -157,6 +166,7 @@ class LocalPlanner {
   AircraftLimits limits_;
   LocalSearchSettings settings_;
   const AircraftModel* model_ = nullptr;
+  const TrafficPrediction* traffic_ = nullptr;
   std::unique_ptr<LocalProblem> problem_;  // the search keeps a pointer: a stable address
   BestFirstSearch<LocalProblem> search_;
 };

@@ -51,6 +51,8 @@ planning::AircraftLimits aircraft_limits(const AircraftSpec& spec);
 planning::AircraftLimits flown_limits(const std::string& model, const AircraftSpec& spec);
 // The dynamics model named by `model` ("point-mass" | "f16"); std::invalid_argument for another name.
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec);
+// The course's moving boxes and spheres as the runtime flies among them (id: the index in obstacles).
+std::vector<planning::MovingObstacle> moving_obstacles(const Course& course);
 planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning::runtime::SensedWorld& world);
 
 // Plans and flies `course` (validated) in simulation. Throws MeshImportError/OctomapLoadError naming a

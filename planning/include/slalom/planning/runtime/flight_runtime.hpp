@@ -3,15 +3,18 @@
 #include "slalom/planning/aircraft_limits.hpp"
 #include "slalom/planning/aircraft_model.hpp"
 #include "slalom/planning/aircraft_state.hpp"
+#include "slalom/planning/moving_obstacle.hpp"
 #include "slalom/planning/runtime/emergency_planner.hpp"
 #include "slalom/planning/runtime/gate.hpp"
 #include "slalom/planning/runtime/planners.hpp"
 #include "slalom/planning/runtime/sensed_world.hpp"
+#include "slalom/planning/traffic_prediction.hpp"
 #include "slalom/planning/waypoint_guidance.hpp"
 
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -27,6 +30,8 @@ struct RuntimeProblem {
   double align_tolerance = 20.0 * std::numbers::pi / 180;  // radians
   double sensor_range = 60.0;
   SensedWorld* world = nullptr;  // not owned; must outlive the flight
+  // The moving obstacles of the simulated world (in no map): sensed and predicted as the flight goes.
+  std::vector<MovingObstacle> traffic;
 };
 
 struct RuntimeSettings {
@@ -36,6 +41,7 @@ struct RuntimeSettings {
   double gate_refine_distance = 100.0;  // m of path before a gate at which the local planner refines it
   double subgoal_beyond = 40.0;    // m of free path past a blockage before the local subgoal (2 Rh,min)
   double emergency_period = 1.0;   // s between emergency-plan updates while nothing changes
+  double traffic_drift = 0.1;      // m/s: how fast a moving obstacle's predicted position grows uncertain
 };
 
 enum class FlightStatus { running, ok, failed, emergency };
@@ -74,6 +80,14 @@ struct PlanEvent {
 };
 const char* to_string(PlanEvent::Kind kind);
 
+// One moving obstacle as the flight met it.
+struct TrafficEncounter {
+  std::size_t obstacle = 0;  // MovingObstacle::id
+  double closest = std::numeric_limits<double>::infinity();  // m, from the aircraft to its surface
+  double closest_t = 0.0;
+  std::size_t detours = 0;  // local plans followed because its predicted position blocked the path
+};
+
 struct RuntimeResult {
   FlightStatus status = FlightStatus::running;
   std::string reason;  // why it failed or went to the emergency plan
@@ -87,6 +101,7 @@ struct RuntimeResult {
   std::vector<LocalPlan> local_plans;      // every local plan (found or not), in order
   std::vector<double> emergency_update_ms; // wall time of each emergency-plan update
   std::optional<LoiterPlan> emergency;     // the plan flown, when it took over
+  std::vector<TrafficEncounter> traffic;   // per moving obstacle, in the problem's order
   double global_time_ms = 0.0, local_time_ms = 0.0;
   std::size_t global_expanded = 0, global_revisited = 0, local_expanded = 0;
 };
@@ -161,6 +176,7 @@ class FlightRuntime {
     double last_sample_time = 0.0;
     double last_emergency_update = 0.0;
     LoiterPlan emergency_plan;
+    TrafficPrediction traffic;
   };
 
   const SpaceQuery& known() const { return problem_.world->known(); }
@@ -179,6 +195,7 @@ class FlightRuntime {
   struct Blockage {
     double first, last;  // arc lengths on the path
     bool advisory = false;
+    std::optional<std::size_t> moving = std::nullopt;  // the moving obstacle whose predicted position blocks it
   };
   std::optional<Blockage> blocked_ahead();
   std::optional<Blockage> predicted_trouble();
@@ -198,6 +215,8 @@ class FlightRuntime {
   void fail_gate(const std::string& why);
   void take_emergency(const std::string& reason);
   void update_emergency();
+  // Records how close each moving obstacle is to the aircraft now; false when one touches it.
+  bool meet_traffic(const AircraftState& now);
   void record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms);
   void record_sample();
   void finish(FlightStatus status, std::string reason = {});

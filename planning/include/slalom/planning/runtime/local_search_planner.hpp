@@ -17,6 +17,8 @@ class LocalSearchPlanner final : public LocalPathPlanner {
 
   LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
                  unsigned effort) override;
+  LocalPlan plan_in_traffic(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
+                            unsigned effort, const TrafficPrediction& traffic) override;
 
  private:
   const PrimitiveTable* table_;

@@ -4,6 +4,7 @@
 #include "slalom/planning/local_goal.hpp"
 #include "slalom/planning/runtime/gate.hpp"
 #include "slalom/planning/space_query.hpp"
+#include "slalom/planning/traffic_prediction.hpp"
 
 #include <Eigen/Core>
 
@@ -53,6 +54,13 @@ class LocalPathPlanner {
   // own search budget (the runtime raises it for a gate it has missed).
   virtual LocalPlan plan(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known, double margin,
                          unsigned effort) = 0;
+  // As plan(), every point also keeping `margin` from the moving obstacles as `traffic` predicts them at
+  // the time the aircraft would be there (from.time onwards). A planner without time (the tests' stand-ins)
+  // plans as plan() does.
+  virtual LocalPlan plan_in_traffic(const AircraftState& from, const LocalGoal& goal, const SpaceQuery& known,
+                                    double margin, unsigned effort, const TrafficPrediction& /*traffic*/) {
+    return plan(from, goal, known, margin, effort);
+  }
 };
 
 }  // namespace slalom::planning::runtime
