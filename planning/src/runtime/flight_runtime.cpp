@@ -386,12 +386,23 @@ bool FlightRuntime::handle_blockage() {
       const auto blocked = blocked_ahead();
       if (!blocked) return true;
       if (detours == kMaxDetours) break;
-      if (blocked->advisory) f_.mode = Mode::route_kept;
-      const bool detoured = plan_detour(*blocked);
-      if (detoured && blocked->moving)
+      if (blocked->moving) {
+        // A moving obstacle: the global route ignores it, so only a local plan can help. When none clears
+        // it (two detours, as for a second obstacle behind the first), the path is kept and planned
+        // again a second later against the corrected prediction, instead of replanning globally.
+        const double now = model_->state().time;
+        if (now < f_.traffic_retry_time) return true;
+        const bool detoured = detours < 2 && plan_detour(*blocked);
+        if (!detoured) {
+          f_.traffic_retry_time = now + 1.0;
+          return true;
+        }
         for (TrafficEncounter& e : result_.traffic)
           if (e.obstacle == *blocked->moving) ++e.detours;
-      if (!detoured && !blocked->advisory) break;
+        continue;
+      }
+      if (blocked->advisory) f_.mode = Mode::route_kept;
+      if (!plan_detour(*blocked) && !blocked->advisory) break;
     }
   }
   if (!blocked_ahead()) return true;

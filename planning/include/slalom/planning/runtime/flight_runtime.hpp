@@ -177,6 +177,7 @@ class FlightRuntime {
     double last_emergency_update = 0.0;
     LoiterPlan emergency_plan;
     TrafficPrediction traffic;
+    double traffic_retry_time = 0.0;  // a blockage by a moving obstacle no plan cleared is kept until then
   };
 
   const SpaceQuery& known() const { return problem_.world->known(); }
