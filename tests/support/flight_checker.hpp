@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +47,34 @@ inline std::vector<TrajectorySample> read_trajectory(const std::filesystem::path
   return parse_trajectory(in, file.string());
 }
 
+// Where a moving obstacle's centre is at time t (course-format.md, "motion"): from its start in straight
+// lines at `speed` through the waypoints, back to the start and round again with `loop`, else stopped at
+// the last waypoint. Written from the format, not from the planner's model of it.
+inline Eigen::Vector3d moving_centre(const Eigen::Vector3d& start, const scene::ObstacleMotion& m, double t) {
+  std::vector<Eigen::Vector3d> legs{start};
+  legs.insert(legs.end(), m.waypoints.begin(), m.waypoints.end());
+  if (m.loop) legs.push_back(start);
+  double lap = 0.0;
+  for (std::size_t i = 1; i < legs.size(); ++i) lap += (legs[i] - legs[i - 1]).norm();
+  double s = std::max(0.0, t) * m.speed;
+  if (m.loop && lap > 0.0) s -= lap * std::floor(s / lap);
+  for (std::size_t i = 1; i < legs.size(); ++i) {
+    const double length = (legs[i] - legs[i - 1]).norm();
+    if (s <= length && length > 0.0) return legs[i - 1] + (legs[i] - legs[i - 1]) * (s / length);
+    s -= length;
+  }
+  return legs.back();
+}
+
+// Distance from p to the surface of a moving box or sphere at time t; 0 inside.
+inline double moving_distance(const scene::Obstacle& o, const Eigen::Vector3d& p, double t) {
+  if (const auto* sphere = std::get_if<scene::SphereShape>(&o.shape))
+    return std::max(0.0, (p - moving_centre(sphere->center, *o.motion, t)).norm() - sphere->radius);
+  const auto& box = std::get<scene::BoxShape>(o.shape);
+  const Eigen::Vector3d shift = moving_centre(0.5 * (box.min + box.max), *o.motion, t) - 0.5 * (box.min + box.max);
+  return (p.cwiseMax(box.min + shift).cwiseMin(box.max + shift) - p).norm();
+}
+
 // What the flown path must respect, and how closely.
 struct FlightLimits {
   double speed;
@@ -64,13 +93,16 @@ struct FlightLimits {
 
 struct FlightCheck {
   std::size_t gates_passed = 0;
+  // Per obstacle of the course (+infinity for fixed ones): the smallest distance from the flown path to
+  // its surface, at the path's times.
+  std::vector<double> closest_moving;
   double length_to_last_gate = 0.0;  // flown, from the first sample to the last gate's crossing (all passed)
   std::vector<std::string> violations;
 };
 
 // course-format.md: gates passed in order, crossing the disc's plane inside the disc moving along the
 // normal and aligned within align_tolerance_deg; no sample or interpolated point inside an obstacle
-// (known or not); horizontal turns no tighter than Rh,min; climbs within mu_max; constant speed; samples
+// (known or not; a moving one where it is at that point's time); horizontal turns no tighter than Rh,min; climbs within mu_max; constant speed; samples
 // at most 0.5 s apart.
 inline FlightCheck check_flight(const scene::Course& course, const std::vector<TrajectorySample>& samples,
                                 const FlightLimits& limits) {
@@ -82,6 +114,7 @@ inline FlightCheck check_flight(const scene::Course& course, const std::vector<T
   };
   std::size_t next = 0;
   double length = 0.0;
+  check.closest_moving.assign(course.obstacles.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
     const TrajectorySample& s0 = samples[i];
     const TrajectorySample& s1 = samples[i + 1];
@@ -98,6 +131,15 @@ inline FlightCheck check_flight(const scene::Course& course, const std::vector<T
     for (int k = 0; k <= 4; ++k) {
       const Eigen::Vector3d p = s0.p + d * (k / 4.0);
       if (!all.point_free(p)) fail("inside an obstacle at t=" + std::to_string(s0.t));
+      // Moving obstacles where they are at that point's time.
+      const double t = s0.t + dt * (k / 4.0);
+      for (std::size_t j = 0; j < course.obstacles.size(); ++j) {
+        if (!course.obstacles[j].motion) continue;
+        const double gap = moving_distance(course.obstacles[j], p, t);
+        if (gap <= 0.0 && check.closest_moving[j] > 0.0)
+          fail("inside moving obstacle obstacles[" + std::to_string(j) + "] at t=" + std::to_string(t));
+        check.closest_moving[j] = std::min(check.closest_moving[j], gap);
+      }
     }
     if (next < course.gates.size()) {
       const auto& g = course.gates[next];
