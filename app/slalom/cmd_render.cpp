@@ -11,6 +11,7 @@
 #include "slalom/ui/debugger/search_debugger.hpp"
 #include "slalom/ui/debugger/trace_player_overlays.hpp"
 
+#include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/environment.hpp"
 
 #include "slalom/planning/primitive_generator.hpp"
@@ -137,14 +138,18 @@ int run_render(std::span<const std::string_view> raw) {
   const ui::ViewSize size = parse_size(args.value_or("--size", "1280x720"));
   const ui::ViewPreset view = parse_view(args.value_or("--view", "iso"));
   const RenderMode mode = parse_mode(args.value_or("--mode", "flight"));
-  const double at = args.number("--at", 1.0);
-  if (!(at >= 0.0 && at <= 1.0)) throw UsageError{"--at expects a fraction of the search from 0 to 1"};
+  // The flight is drawn at a time (where the moving obstacles are), a search at a fraction of its replay.
+  const bool flight_mode = mode == RenderMode::flight;
+  const double at = args.number("--at", flight_mode ? 0.0 : 1.0);
+  if (flight_mode && !(at >= 0.0 && at <= 1e9)) throw UsageError{"--at expects a time in seconds, 0 or more"};
+  if (!flight_mode && !(at >= 0.0 && at <= 1.0)) throw UsageError{"--at expects a fraction of the search from 0 to 1"};
 
   const scene::FlightOptions options = flight_options(args);
 
   const auto course = load_course_or_report(path);
   if (!course) return kExitBadInput;
-  const ui::RenderScene scene = ui::make_render_scene(*course, std::filesystem::path(path).parent_path().string());
+  const ui::RenderScene scene = ui::make_render_scene(flight_mode ? scene::course_at(*course, at) : *course,
+                                                      std::filesystem::path(path).parent_path().string());
   for (const std::string& problem : scene.problems) std::cerr << problem << "\n";
   if (!scene.problems.empty()) return kExitBadInput;  // a mesh or map file that cannot be read
   ui::Overlays overlays;
@@ -181,7 +186,7 @@ const bool registered = register_command({
     "render",
     "draw the 3D view of a course to a PNG, headless",
     "usage: slalom render COURSE --out FILE.png [--size WxH] [--view iso|top|side]\n"
-    "                     [--mode flight|search-global|search-local|inspector] [--at FRACTION]\n\n"
+    "                     [--mode flight|search-global|search-local|inspector] [--at FRACTION|SECONDS]\n\n"
     "Renders COURSE offscreen (OpenGL through EGL on Mesa's surfaceless platform: no X server or DISPLAY\n"
     "needed) with the renderer of slalom-studio, framed from the chosen view, and writes a PNG.\n"
     "  --size WxH   image size in pixels (default 1280x720)\n"
@@ -196,7 +201,8 @@ const bool registered = register_command({
     "                                to --at: the motion tree coloured by depth, the queue, the goal region\n"
     "                 inspector      the lattice inspector at the start cell (parent: the start heading):\n"
     "                                allowed moves, turning circles, the cost-to-go slice; framed on it\n"
-    "  --at F       how far into the recorded search, 0 (start) to 1 (finished, default)\n\n"
+    "  --at F       search modes: how far into the recorded search, 0 (start) to 1 (finished, default);\n"
+    "               flight mode: the time in seconds at which every moving obstacle is drawn (default 0)\n\n"
     + std::string(kFlightOptionsHelp) + "\n"
     "Exits 0 on success, 2 on a bad course (or a mesh or map it references), bad options or an unwritable\n"
     "output file.\n",

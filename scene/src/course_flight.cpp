@@ -20,7 +20,9 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 namespace slalom::scene {
 
@@ -81,6 +83,21 @@ std::vector<planning::MovingObstacle> moving_obstacles(const Course& course) {
       continue;  // validate() refuses a moving mesh
     }
     out.push_back({i, shape, planning::ObstacleMotion(centre, o.motion->waypoints, o.motion->speed, o.motion->loop), o.known});
+  }
+  return out;
+}
+
+Course course_at(const Course& course, double t) {
+  Course out = course;
+  for (const planning::MovingObstacle& m : moving_obstacles(course)) {
+    const Eigen::Vector3d shift = m.motion.position_at(t) - m.motion.start();
+    std::visit(
+        [&](auto& shape) {
+          using S = std::decay_t<decltype(shape)>;
+          if constexpr (std::is_same_v<S, SphereShape>) shape.center += shift;
+          else if constexpr (std::is_same_v<S, BoxShape>) shape.min += shift, shape.max += shift;
+        },
+        out.obstacles[m.id].shape);
   }
   return out;
 }

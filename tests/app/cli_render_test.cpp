@@ -70,4 +70,35 @@ TEST_F(CliRender, BadCourseExitsTwoNamingTheFile) {
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
 }
 
+// A course with one 30 m sphere that moves 200 m east in 100 s, written with or without its motion.
+void write_mover(const fs::path& file, double centre_x, bool moving) {
+  std::ofstream(file) << R"({ "format": "slalom-course", "version": 1,
+    "world": { "min": [0, 0, 0], "max": [600, 400, 200] },
+    "start": { "position": [40, 200, 60] },
+    "gates": [ { "id": "G1", "position": [560, 200, 60] } ],
+    "obstacles": [ { "type": "sphere", "center": [)" << centre_x << R"(, 200, 60], "radius": 30)"
+                      << (moving ? R"(, "motion": { "waypoints": [[400, 200, 60]], "speed": 2 })" : "") << " } ] }";
+}
+
+TEST_F(CliRender, AtDrawsEveryMovingObstacleWhereItIsAtThatTime) {
+  write_mover(dir_ / "moving.course.json", 200, true);
+  write_mover(dir_ / "there.course.json", 300, false);  // where the mover is at t = 50 s
+  const auto render = [&](const std::string& course, const std::string& at, const std::string& png) {
+    const auto r = run_without_display("render " + (dir_ / course).string() + " --no-path --view top --size 300x200 --out " +
+                                       (dir_ / png).string() + at);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return slalom::test::read_png(dir_ / png);
+  };
+  const auto start = render("moving.course.json", "", "start.png");
+  const auto at50 = render("moving.course.json", " --at 50", "at50.png");
+  const auto there = render("there.course.json", "", "there.png");
+  ASSERT_TRUE(start && at50 && there);
+  EXPECT_NE(start->pixels, at50->pixels);   // it moved
+  EXPECT_EQ(at50->pixels, there->pixels);   // to exactly where the format says it is
+  const auto bad = run_without_display("render " + (dir_ / "moving.course.json").string() + " --no-path --at -1 --out " +
+                                       (dir_ / "x.png").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--at"), std::string::npos) << bad.output;
+}
+
 }  // namespace

@@ -31,6 +31,18 @@ TEST(CourseMotion, MovingObstaclesBecomeTheRuntimesTrafficByIndex) {
   EXPECT_EQ(traffic[1].motion.position_at(0.0), Eigen::Vector3d(205, 102, 54));
 }
 
+TEST(CourseMotion, CourseAtPlacesEachMovingObstacleWhereItIsThen) {
+  const Course c = with_movers();
+  const Course at = course_at(c, 50.0);
+  EXPECT_EQ(at.obstacles[0], c.obstacles[0]);
+  EXPECT_LT((std::get<SphereShape>(at.obstacles[1].shape).center - Eigen::Vector3d(300, 280, 60)).norm(), 1e-9);
+  const auto& box = std::get<BoxShape>(at.obstacles[2].shape);
+  EXPECT_EQ(box.min, Eigen::Vector3d(200, 100, 100));  // 50 m up
+  EXPECT_EQ(box.max, Eigen::Vector3d(210, 104, 108));
+  // The loop brings it back after 200 s.
+  EXPECT_EQ(std::get<BoxShape>(course_at(c, 200.0).obstacles[2].shape), std::get<BoxShape>(c.obstacles[2].shape));
+}
+
 TEST(CourseMotion, TheReportListsEachMovingObstaclesClosestApproach) {
   // The sphere crosses the straight leg at x = 300 at t = 130 s, when the aircraft gets there.
   Course c = with_movers();

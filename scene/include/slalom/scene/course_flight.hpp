@@ -53,6 +53,9 @@ planning::AircraftLimits flown_limits(const std::string& model, const AircraftSp
 std::unique_ptr<planning::AircraftModel> make_aircraft_model(const std::string& model, const AircraftSpec& spec);
 // The course's moving boxes and spheres as the runtime flies among them (id: the index in obstacles).
 std::vector<planning::MovingObstacle> moving_obstacles(const Course& course);
+// The course as it stands at time t: every moving obstacle where its motion has taken it (what
+// `slalom render --at T` draws); its motion is kept.
+Course course_at(const Course& course, double t);
 planning::runtime::RuntimeProblem runtime_problem(const Course& course, planning::runtime::SensedWorld& world);
 
 // Plans and flies `course` (validated) in simulation. Throws MeshImportError/OctomapLoadError naming a
