@@ -1,9 +1,12 @@
 // slalom-bench flight: the two-phase runtime end to end on shipped courses (issue 4), per aircraft model.
 // `--city` flies the generated city instead (issue 13: 5 km, 2000 buildings, 10 gates); `--geb079` the
-// default course with the geb079 scan placed in it at its own resolution.
+// default course with the geb079 scan placed in it at its own resolution; `--traffic` the first 20
+// crossing-traffic courses (issue 17, tests/support/traffic_course_generator.hpp), with the replan
+// latency over all of them.
 #include "bench.hpp"
 
 #include "../support/city_generator.hpp"
+#include "../support/traffic_course_generator.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/course_io.hpp"
@@ -29,8 +32,12 @@ nlohmann::json fly(const std::string& name, const scene::Course& course, const f
   std::vector<double> replan_ms;
   for (const auto& e : r.events)
     if (e.kind != planning::runtime::PlanEvent::Kind::global_initial) replan_ms.push_back(e.time_ms);
+  std::size_t detours = 0;
+  for (const auto& e : r.traffic) detours += e.detours;
   return {
       {"course", name},
+      {"traffic_detours", detours},
+      {"replan_ms", replan_ms},
       {"model", model},
       {"status", planning::runtime::to_string(r.status)},
       {"gates_passed", r.gates_passed.size()},
@@ -68,11 +75,23 @@ int run(std::span<const std::string_view> args, bool json) {
     c.octomap = scene::OctomapRef{(fs::path(SLALOM_SOURCE_DIR) / "assets/maps/geb079.bt").string(),
                                   Eigen::Vector3d(250, 300, 0.3), 30.0};
     out["flights"].push_back(fly("default + geb079", c, courses, "point-mass"));
+  } else if (which == "--traffic") {
+    std::vector<double> all;
+    for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+      auto f = fly("traffic " + std::to_string(seed), test::TrafficCourseGenerator(seed).make(), {}, "point-mass");
+      for (const auto& ms : f["replan_ms"]) all.push_back(ms.get<double>());
+      out["flights"].push_back(std::move(f));
+    }
+    out["traffic_replans"] = all.size();
+    out["traffic_replan_ms_p50"] = percentile(all, 50);
+    out["traffic_replan_ms_p99"] = percentile(all, 99);
+    out["traffic_replan_ms_max"] = all.empty() ? 0.0 : *std::max_element(all.begin(), all.end());
   } else {
     if (which == "--point-mass-only") models = {"point-mass"};
     for (const auto& model : models)
       for (const char* name : {"default.course.json", "ten-gates.course.json"}) out["flights"].push_back(fly(name, load(name), courses, model));
   }
+  for (auto& f : out["flights"]) f.erase("replan_ms");  // summarised above and in the percentiles
   if (json) {
     std::cout << out.dump(2) << "\n";
   } else {
@@ -81,6 +100,9 @@ int run(std::span<const std::string_view> args, bool json) {
                 << ", plan+fly " << f["plan_and_fly_ms"].get<double>() << " ms, replan p50/p99 "
                 << f["replan_ms_p50"].get<double>() << "/" << f["replan_ms_p99"].get<double>() << " ms, emergency p99 "
                 << f["emergency_update_ms_p99"].get<double>() << " ms\n";
+    if (out.contains("traffic_replan_ms_p99"))
+      std::cout << "traffic: " << out["traffic_replans"] << " replans, p50/p99/max " << out["traffic_replan_ms_p50"] << "/"
+                << out["traffic_replan_ms_p99"] << "/" << out["traffic_replan_ms_max"] << " ms\n";
   }
   return 0;
 }
