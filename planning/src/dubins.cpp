@@ -38,7 +38,7 @@ constexpr double kBoundSlack = 1e-9;
     a = std::fmod(a, kTwoPi);
   }
   a += static_cast<double>(a < 0.0) * kTwoPi;  // no branch: its sign is random
-  return (a >= kTwoPi - kAngleEps) | (a < 0.0) ? 0.0 : a;
+  return ((a >= kTwoPi - kAngleEps) | (a < 0.0)) ? 0.0 : a;  // `|`, not `||`: no branch
 }
 
 // sin and cos of two angles (the start heading and the relative one), inlined and branch-free: with

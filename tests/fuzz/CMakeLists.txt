@@ -13,9 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic -Werror -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer
-  # clang warns where gcc (the product's compiler) does not: planning/src/dubins.cpp's `a | b ? c : d`.
-  -Wno-error=bitwise-conditional-parentheses)
+add_compile_options(-Wall -Wextra -Wpedantic -Werror -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
 add_link_options(-fsanitize=address)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
