@@ -1,18 +1,22 @@
 #include "gltf_export.hpp"
 
+#include "gltf_builder.hpp"
+
 #include "slalom/scene/mission_export.hpp"
 #include "slalom/scene/safe_file.hpp"
 
-#include <assimp/Exporter.hpp>
-#include <assimp/material.h>
-#include <assimp/scene.h>
+#include "slalom/planning/angle_constants.hpp"
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
+#include <cstdint>
+#include <cstdio>
+#include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,223 +25,249 @@ namespace slalom::scene {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using Eigen::Vector3f;
+using planning::kTwoPi;
 
-struct ExportMesh {
-  std::string name;
-  unsigned material = 0;
-  std::vector<Vector3d> vertices;
-  std::vector<std::array<unsigned, 3>> triangles;
+// Triangles with a normal per vertex, in the frame of the node that shows them.
+struct MeshData {
+  std::vector<Vector3f> positions;
+  std::vector<Vector3f> normals;
+  std::vector<std::uint32_t> indices;
 
-  unsigned add(const Vector3d& v) {
-    vertices.push_back(v);
-    return static_cast<unsigned>(vertices.size() - 1);
+  std::uint32_t add(const Vector3d& p, const Vector3d& n) {
+    positions.push_back(p.cast<float>());
+    normals.push_back(n.cast<float>());
+    return static_cast<std::uint32_t>(positions.size() - 1);
   }
   // Quad a-b-c-d, counter-clockwise seen from outside.
-  void quad(unsigned a, unsigned b, unsigned c, unsigned d) {
-    triangles.push_back({a, b, c});
-    triangles.push_back({a, c, d});
+  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    indices.insert(indices.end(), {a, b, c, a, c, d});
   }
 };
 
-// Materials, in this order.
-enum Material : unsigned { ground, known_obstacle, unknown_obstacle, gate, start, path, material_count };
-
-ExportMesh box_mesh(std::string name, const BoxShape& box, unsigned material) {
-  ExportMesh m{std::move(name), material, {}, {}};
-  for (int i = 0; i < 8; ++i)
-    m.add({(i & 1) ? box.max.x() : box.min.x(), (i & 2) ? box.max.y() : box.min.y(), (i & 4) ? box.max.z() : box.min.z()});
-  m.quad(0, 2, 3, 1);  // bottom
-  m.quad(4, 5, 7, 6);  // top
-  m.quad(0, 1, 5, 4);  // south
-  m.quad(2, 6, 7, 3);  // north
-  m.quad(0, 4, 6, 2);  // west
-  m.quad(1, 3, 7, 5);  // east
+// [0, 1]^3, four vertices per face so that each face has its own normal; a node scales it to a box.
+MeshData unit_cube() {
+  MeshData m;
+  const Vector3d x = Vector3d::UnitX(), y = Vector3d::UnitY(), z = Vector3d::UnitZ();
+  // (normal, u, v) with u x v = normal, so that the corners below run counter-clockwise.
+  const std::array<std::array<Vector3d, 3>, 6> faces{{{x, y, z}, {-x, z, y}, {y, z, x}, {-y, x, z}, {z, x, y}, {-z, y, x}}};
+  const Vector3d centre(0.5, 0.5, 0.5);
+  for (const auto& [n, u, v] : faces) {
+    const Vector3d c = centre + 0.5 * n;
+    m.quad(m.add(c - 0.5 * u - 0.5 * v, n), m.add(c + 0.5 * u - 0.5 * v, n), m.add(c + 0.5 * u + 0.5 * v, n),
+           m.add(c - 0.5 * u + 0.5 * v, n));
+  }
   return m;
 }
 
-ExportMesh sphere_mesh(std::string name, const SphereShape& s, unsigned material) {
+// Radius 1 around the origin: rings of latitude from the south pole, a fan at each pole.
+MeshData unit_sphere() {
   constexpr int kRings = 12;
   constexpr int kSegments = 24;
-  ExportMesh m{std::move(name), material, {}, {}};
-  const unsigned south = m.add(s.center - Vector3d(0, 0, s.radius));
+  MeshData m;
+  const std::uint32_t south = m.add(-Vector3d::UnitZ(), -Vector3d::UnitZ());
   for (int r = 1; r < kRings; ++r) {
-    const double polar = std::numbers::pi * r / kRings;  // from the south pole
+    const double polar = std::numbers::pi * r / kRings;
     for (int k = 0; k < kSegments; ++k) {
       const double a = kTwoPi * k / kSegments;
-      m.add(s.center + s.radius * Vector3d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), -std::cos(polar)));
+      const Vector3d p(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), -std::cos(polar));
+      m.add(p, p);
     }
   }
-  const unsigned north = m.add(s.center + Vector3d(0, 0, s.radius));
-  const auto at = [](int ring, int k) { return static_cast<unsigned>(1 + (ring - 1) * kSegments + (k % kSegments)); };
+  const std::uint32_t north = m.add(Vector3d::UnitZ(), Vector3d::UnitZ());
+  const auto at = [](int ring, int k) { return static_cast<std::uint32_t>(1 + (ring - 1) * kSegments + (k % kSegments)); };
   for (int k = 0; k < kSegments; ++k) {
-    m.triangles.push_back({south, at(1, k + 1), at(1, k)});
-    m.triangles.push_back({north, at(kRings - 1, k), at(kRings - 1, k + 1)});
+    m.indices.insert(m.indices.end(), {south, at(1, k + 1), at(1, k), north, at(kRings - 1, k), at(kRings - 1, k + 1)});
     for (int r = 1; r + 1 < kRings; ++r) m.quad(at(r, k), at(r, k + 1), at(r + 1, k + 1), at(r + 1, k));
   }
   return m;
 }
 
-// Rings of `sides` vertices around each point of a polyline, joined into a tube. Frames are carried
-// along by parallel transport so the tube does not twist.
-void tube(ExportMesh& m, const std::vector<Vector3d>& points, double radius, int sides, bool closed) {
-  const std::size_t n = points.size();
-  const auto tangent = [&](std::size_t i) {
-    const Vector3d prev = closed ? points[(i + n - 1) % n] : points[i == 0 ? 0 : i - 1];
-    const Vector3d next = closed ? points[(i + 1) % n] : points[i + 1 < n ? i + 1 : i];
-    return Vector3d((next - prev).normalized());
-  };
-  Vector3d t0 = tangent(0);
-  Vector3d u = t0.cross(std::abs(t0.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).normalized();
-  const unsigned base = static_cast<unsigned>(m.vertices.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vector3d t = tangent(i);
-    u = (u - u.dot(t) * t).normalized();
-    const Vector3d v = t.cross(u);
-    for (int k = 0; k < sides; ++k) {
-      const double a = kTwoPi * k / sides;
-      m.add(points[i] + radius * (std::cos(a) * u + std::sin(a) * v));
+// A gate's hoop: a torus around the x axis (the gate's normal in its node), hoop radius `radius`,
+// tube at least 0.3 m thick so that small gates stay visible.
+MeshData gate_ring(double radius) {
+  constexpr int kSegments = 32;
+  constexpr int kSides = 8;
+  const double tube = std::max(0.3, 0.06 * radius);
+  MeshData m;
+  for (int i = 0; i < kSegments; ++i) {
+    const double a = kTwoPi * i / kSegments;
+    const Vector3d out(0, std::cos(a), std::sin(a));
+    for (int j = 0; j < kSides; ++j) {
+      const double b = kTwoPi * j / kSides;
+      const Vector3d n = std::cos(b) * out + std::sin(b) * Vector3d::UnitX();
+      m.add(radius * out + tube * n, n);
     }
   }
-  const auto at = [&](std::size_t i, int k) { return base + static_cast<unsigned>((i % n) * sides + (k % sides)); };
-  for (std::size_t i = 0; i + (closed ? 0 : 1) < n; ++i)
-    for (int k = 0; k < sides; ++k) m.quad(at(i, k), at(i + 1, k), at(i + 1, k + 1), at(i, k + 1));
-}
-
-ExportMesh gate_mesh(const Gate& g) {
-  ExportMesh m{"", gate, {}, {}};
-  const Vector3d normal = direction_from_deg(g.yaw_deg, g.pitch_deg);
-  const Vector3d u = normal.cross(std::abs(normal.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).normalized();
-  const Vector3d v = normal.cross(u);
-  std::vector<Vector3d> ring;
-  constexpr int kSegments = 32;
-  for (int k = 0; k < kSegments; ++k) {
-    const double a = kTwoPi * k / kSegments;
-    ring.push_back(g.position + g.radius * (std::cos(a) * u + std::sin(a) * v));
-  }
-  tube(m, ring, std::max(0.3, 0.06 * g.radius), 8, true);
+  const auto at = [](int i, int j) { return static_cast<std::uint32_t>((i % kSegments) * kSides + (j % kSides)); };
+  for (int i = 0; i < kSegments; ++i)
+    for (int j = 0; j < kSides; ++j) m.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
   return m;
 }
 
-aiMesh* to_ai(const ExportMesh& m) {
-  auto* mesh = new aiMesh;
-  mesh->mName = aiString(m.name);
-  mesh->mMaterialIndex = m.material;
-  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-  mesh->mNumVertices = static_cast<unsigned>(m.vertices.size());
-  mesh->mVertices = new aiVector3D[m.vertices.size()];
-  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    const Vector3d& v = m.vertices[i];
-    mesh->mVertices[i] = aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
+// Rings of six vertices around each point of an open polyline, joined into a tube; the frames are
+// carried along by parallel transport so that the tube does not twist. A point's direction is the mean
+// of its two segments' (the incoming one where the path turns straight back).
+MeshData path_tube(const std::vector<Vector3d>& points, double radius) {
+  constexpr int kSides = 6;
+  const std::size_t n = points.size();
+  const auto perpendicular = [](const Vector3d& t) { return t.cross(std::abs(t.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).normalized(); };
+  const auto tangent = [&](std::size_t i) {
+    const Vector3d in = i > 0 ? Vector3d((points[i] - points[i - 1]).normalized()) : Vector3d::Zero();
+    const Vector3d out = i + 1 < n ? Vector3d((points[i + 1] - points[i]).normalized()) : Vector3d::Zero();
+    const Vector3d mean = in + out;
+    return Vector3d(mean.norm() > 1e-6 ? mean.normalized() : in);
+  };
+  MeshData m;
+  Vector3d u = perpendicular(tangent(0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d t = tangent(i);
+    u -= u.dot(t) * t;
+    u = u.norm() > 1e-6 ? u.normalized() : perpendicular(t);  // the path turned onto the old frame axis
+    const Vector3d v = t.cross(u);
+    for (int k = 0; k < kSides; ++k) {
+      const double a = kTwoPi * k / kSides;
+      const Vector3d radial = std::cos(a) * u + std::sin(a) * v;
+      m.add(points[i] + radius * radial, radial);
+    }
   }
-  mesh->mNumFaces = static_cast<unsigned>(m.triangles.size());
-  mesh->mFaces = new aiFace[m.triangles.size()];
-  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
-    aiFace& f = mesh->mFaces[i];
-    f.mNumIndices = 3;
-    f.mIndices = new unsigned[3]{m.triangles[i][0], m.triangles[i][1], m.triangles[i][2]};
-  }
-  return mesh;
+  const auto at = [](std::size_t i, int k) { return static_cast<std::uint32_t>(i * kSides + static_cast<std::size_t>(k % kSides)); };
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    for (int k = 0; k < kSides; ++k) m.quad(at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
+  return m;
 }
 
-aiMaterial* material(const char* name, float r, float g, float b) {
-  auto* mat = new aiMaterial;
-  const aiString ai_name(name);
-  mat->AddProperty(&ai_name, AI_MATKEY_NAME);
-  const aiColor4D colour(r, g, b, 1.0f);
-  mat->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
-  mat->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
-  return mat;
-}
-
-// `m` added to `into`, its indices shifted past `into`'s vertices.
-void append(ExportMesh& into, const ExportMesh& m) {
-  const auto base = static_cast<unsigned>(into.vertices.size());
-  into.vertices.insert(into.vertices.end(), m.vertices.begin(), m.vertices.end());
-  for (const auto& t : m.triangles) into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
-// One mesh per material, not per item: assimp's glTF exporter grows its buffer by exact size and copies
-// it for every accessor, so thousands of meshes cost quadratic time (10,000 gates: minutes).
-std::vector<ExportMesh> course_meshes(const Course& course, std::span<const planning::AircraftState> flown) {
-  std::vector<ExportMesh> meshes;
-  const WorldBounds& w = course.world;
-  meshes.push_back(box_mesh("ground", BoxShape{w.min - Vector3d(0, 0, 0.5), Vector3d(w.max.x(), w.max.y(), w.min.z())}, ground));
-  ExportMesh known{"known obstacles", known_obstacle, {}, {}}, unknown{"unknown obstacles", unknown_obstacle, {}, {}};
-  for (const Obstacle& o : course.obstacles) {
-    ExportMesh& into = o.known ? known : unknown;
-    if (const auto* box = std::get_if<BoxShape>(&o.shape)) append(into, box_mesh("", *box, into.material));
-    else if (const auto* sphere = std::get_if<SphereShape>(&o.shape)) append(into, sphere_mesh("", *sphere, into.material));
-  }
-  ExportMesh gates{"gates", gate, {}, {}};
-  for (const Gate& g : course.gates) append(gates, gate_mesh(g));
-  for (ExportMesh* m : {&known, &unknown, &gates})
-    if (!m->triangles.empty()) meshes.push_back(std::move(*m));
-  meshes.push_back(sphere_mesh("start", SphereShape{course.start.position, 2.0}, start));
-
-  // Drop repeated points (the tube needs a direction at every point), then the points the tube does not
-  // need: within 5 cm of the line through their neighbours (a tenth of its radius). A long flight keeps
-  // its shape in a fraction of the vertices.
+// The flown path without repeated points (the tube needs a direction at each), then without the points
+// within 5 cm of the line through their neighbours (a tenth of its radius): a long flight keeps its
+// shape in a fraction of the vertices. Douglas-Peucker runs on pieces of 1,024 samples: on a whole
+// flight through thousands of gates its splits are lopsided and it scans the path hundreds of times
+// (10,000 gates: 1 s of a 2 s budget); the pieces cost a kept point each.
+std::vector<Vector3d> path_points(std::span<const planning::AircraftState> flown) {
+  constexpr std::size_t kPiece = 1024;
   std::vector<Vector3d> dense;
   for (const auto& s : flown)
     if (dense.empty() || (s.position - dense.back()).norm() > 1e-6) dense.push_back(s.position);
   std::vector<Vector3d> points;
-  for (const std::size_t i : douglas_peucker(dense, 0.05)) points.push_back(dense[i]);
-  if (points.size() >= 2) {
-    ExportMesh m{"flown path", path, {}, {}};
-    tube(m, points, 0.5, 6, false);
-    meshes.push_back(std::move(m));
+  for (std::size_t first = 0; first + 1 < dense.size(); first += kPiece) {
+    const std::span piece(dense.data() + first, std::min(kPiece + 1, dense.size() - first));
+    const std::vector<std::size_t> kept = douglas_peucker(piece, 0.05);
+    for (std::size_t k = first == 0 ? 0 : 1; k < kept.size(); ++k) points.push_back(piece[kept[k]]);  // shared ends once
   }
-  return meshes;
+  return points;
+}
+
+// Geometry shared by the meshes that show it: its accessors.
+struct Geometry {
+  int positions, normals, indices;
+};
+
+Geometry add_geometry(gltf::Builder& b, const MeshData& m) {
+  return {b.add_vec3s(m.positions), b.add_vec3s(m.normals), b.add_indices(m.indices)};
+}
+
+// The rotation taking the x axis to the gate's normal (yaw about z, then pitch up).
+Eigen::Quaterniond gate_rotation(const Gate& g) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(g.yaw_deg * planning::kDegToRad, Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(-g.pitch_deg * planning::kDegToRad, Vector3d::UnitY()));
+}
+
+// The asset: a root node that turns ENU (x east, y north, z up) into glTF's y up, (x, y, z) ->
+// (x, z, -y); under it the ground, a node per obstacle and per gate (named by its id), the start and
+// the flown path. Boxes and spheres are one unit cube and one unit sphere that the nodes scale; gates of
+// one radius share their hoop.
+gltf::Builder course_asset(const Course& course, std::span<const planning::AircraftState> flown) {
+  gltf::Builder b;
+  const int ground = b.add_material("ground", {0.45f, 0.55f, 0.40f, 1.0f});
+  const int known = b.add_material("known obstacle", {0.55f, 0.55f, 0.58f, 1.0f});
+  const int unknown = b.add_material("unknown obstacle", {0.85f, 0.25f, 0.2f, 1.0f});
+  const int gate = b.add_material("gate", {1.0f, 0.6f, 0.0f, 1.0f});
+  const int start = b.add_material("start", {0.2f, 0.8f, 0.2f, 1.0f});
+  const int path = b.add_material("flown path", {0.15f, 0.35f, 0.95f, 1.0f});
+
+  // Meshes made the first time a node needs them.
+  std::optional<Geometry> cube, sphere;
+  std::map<std::pair<int, int>, int> shape_meshes;  // (0 cube | 1 sphere, material) -> mesh
+  const auto shape_mesh = [&](bool is_sphere, int material, const char* name) {
+    const auto key = std::pair(is_sphere ? 1 : 0, material);
+    if (const auto it = shape_meshes.find(key); it != shape_meshes.end()) return it->second;
+    std::optional<Geometry>& g = is_sphere ? sphere : cube;
+    if (!g) g = add_geometry(b, is_sphere ? unit_sphere() : unit_cube());
+    return shape_meshes[key] = b.add_mesh(name, {g->positions, g->normals, g->indices, material});
+  };
+
+  const Eigen::Quaterniond z_up_to_y_up(Eigen::AngleAxisd(-std::numbers::pi / 2, Vector3d::UnitX()));
+  const int root = b.add_node({.name = course.name.empty() ? "course" : course.name, .mesh = std::nullopt, .translation = Vector3d::Zero(), .rotation = z_up_to_y_up});
+
+  const WorldBounds& w = course.world;
+  const Vector3d ground_min = w.min - Vector3d(0, 0, 0.5);
+  b.add_node({.name = "ground", .mesh = shape_mesh(false, ground, "ground"), .translation = ground_min,
+              .scale = Vector3d(w.max.x(), w.max.y(), w.min.z()) - ground_min},
+             root);
+
+  const auto group = [&](const char* name) { return b.add_node({.name = name, .mesh = std::nullopt}, root); };
+  if (!course.obstacles.empty()) {
+    const int obstacles = group("obstacles");
+    for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
+      const Obstacle& o = course.obstacles[i];
+      const int material = o.known ? known : unknown;
+      const std::string name = "obstacles[" + std::to_string(i) + "]";
+      if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
+        b.add_node({.name = name, .mesh = shape_mesh(false, material, o.known ? "known box" : "unknown box"),
+                    .translation = box->min, .scale = box->max - box->min},
+                   obstacles);
+      } else if (const auto* s = std::get_if<SphereShape>(&o.shape)) {
+        b.add_node({.name = name, .mesh = shape_mesh(true, material, o.known ? "known sphere" : "unknown sphere"),
+                    .translation = s->center, .scale = Vector3d::Constant(s->radius)},
+                   obstacles);
+      }  // meshes and maps are the user's own files: not copied into the export
+    }
+  }
+
+  if (!course.gates.empty()) {
+    const int gates = group("gates");
+    std::map<double, int> hoops;  // radius -> mesh
+    for (const Gate& g : course.gates) {
+      auto [it, added] = hoops.try_emplace(g.radius, -1);
+      if (added) {
+        const Geometry geometry = add_geometry(b, gate_ring(g.radius));
+        char name[48];
+        std::snprintf(name, sizeof name, "gate hoop, radius %g", g.radius);
+        it->second = b.add_mesh(name, {geometry.positions, geometry.normals, geometry.indices, gate});
+      }
+      b.add_node({.name = g.id, .mesh = it->second, .translation = g.position, .rotation = gate_rotation(g)}, gates);
+    }
+  }
+
+  b.add_node({.name = "start", .mesh = shape_mesh(true, start, "start"), .translation = course.start.position,
+              .scale = Vector3d::Constant(2.0)},
+             root);
+
+  if (const std::vector<Vector3d> points = path_points(flown); points.size() >= 2) {
+    const Geometry g = add_geometry(b, path_tube(points, 0.5));
+    b.add_node({.name = "flown path", .mesh = b.add_mesh("flown path", {g.positions, g.normals, g.indices, path})}, root);
+  }
+  return b;
 }
 
 }  // namespace
 
 void write_gltf(const Course& course, std::span<const planning::AircraftState> flown, const std::filesystem::path& out) {
-  const std::vector<ExportMesh> meshes = course_meshes(course, flown);
-
-  auto scene = std::make_unique<aiScene>();
-  scene->mNumMaterials = material_count;
-  scene->mMaterials = new aiMaterial*[material_count]{
-      material("ground", 0.45f, 0.55f, 0.40f),      material("known obstacle", 0.55f, 0.55f, 0.58f),
-      material("unknown obstacle", 0.85f, 0.25f, 0.2f), material("gate", 1.0f, 0.6f, 0.0f),
-      material("start", 0.2f, 0.8f, 0.2f),           material("flown path", 0.15f, 0.35f, 0.95f)};
-  scene->mNumMeshes = static_cast<unsigned>(meshes.size());
-  scene->mMeshes = new aiMesh*[meshes.size()];
-  auto** children = new aiNode*[meshes.size()];
-  for (std::size_t i = 0; i < meshes.size(); ++i) {
-    scene->mMeshes[i] = to_ai(meshes[i]);
-    children[i] = new aiNode(meshes[i].name);
-    children[i]->mNumMeshes = 1;
-    children[i]->mMeshes = new unsigned[1]{static_cast<unsigned>(i)};
+  const gltf::Builder asset = course_asset(course, flown);
+  if (out.extension() == ".glb") {
+    write_file_atomically(out, asset.glb());
+    return;
   }
-  // ENU (x east, y north, z up) to glTF (x, y up, z towards the viewer): (x, y, z) -> (x, z, -y).
-  scene->mRootNode = new aiNode(course.name.empty() ? "course" : course.name);
-  scene->mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1);
-  scene->mRootNode->addChildren(static_cast<unsigned>(meshes.size()), children);
-  delete[] children;
-
-  // assimp writes the files itself: into a temporary folder beside `out`, then renamed into place, the
-  // buffer before the .gltf that names it.
-  const bool binary = out.extension() == ".glb";
-  const std::filesystem::path folder = make_temporary_folder_beside(out);
-  struct RemoveFolder {
-    std::filesystem::path path;
-    ~RemoveFolder() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  } remove_folder{folder};
-  Assimp::Exporter exporter;
-  if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", (folder / out.filename()).string()) != aiReturn_SUCCESS)
-    throw MissionExportError(out.string() + ": cannot write glTF: " + exporter.GetErrorString());
-  StagedOutputs staged;
-  if (!binary) {
-    const std::filesystem::path buffer = std::filesystem::path(out).replace_extension(".bin").filename();
-    staged.adopt(folder / buffer, out.parent_path() / buffer);
+  // The buffer before the .gltf that names it, both renamed into place together.
+  const std::filesystem::path buffer = std::filesystem::path(out).replace_extension(".bin");
+  if (buffer == out) throw MissionExportError(out.string() + ": a glTF's buffer is written beside it as .bin: name it .gltf or .glb");
+  try {
+    StagedOutputs staged;
+    staged.stage(buffer, asset.buffer());
+    staged.stage(out, asset.gltf_json(gltf::uri_encode(buffer.filename().string())));
+    staged.commit();
+  } catch (const FileWriteError& e) {
+    throw MissionExportError(out.string() + ": " + e.what());  // the file asked for, whichever failed
   }
-  staged.adopt(folder / out.filename(), out);
-  staged.commit();
 }
 
 }  // namespace slalom::scene

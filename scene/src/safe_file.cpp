@@ -165,10 +165,6 @@ void StagedOutputs::stage(const std::filesystem::path& path, std::string_view by
   staged_.emplace_back(write_temporary(path, bytes), path);
 }
 
-void StagedOutputs::adopt(const std::filesystem::path& temporary, const std::filesystem::path& path) {
-  staged_.emplace_back(temporary, path);
-}
-
 void StagedOutputs::commit() {
   while (!staged_.empty()) {
     const auto [temp, target] = staged_.front();
@@ -176,13 +172,6 @@ void StagedOutputs::commit() {
     rename_into_place(temp, target);
     sync_folder(target);
   }
-}
-
-std::filesystem::path make_temporary_folder_beside(const std::filesystem::path& path) {
-  std::string temp = (folder_of(path) / ("." + path.filename().string() + ".XXXXXX")).string();
-  if (::mkdtemp(temp.data()) == nullptr)
-    write_failed(path, "cannot create a temporary folder in " + folder_of(path).string(), errno);
-  return temp;
 }
 
 std::vector<std::filesystem::path> remove_outputs(const std::vector<std::filesystem::path>& paths) {

@@ -6,13 +6,19 @@
 #include "../scene/course_error_cases.hpp"
 #include "../support/run_command.hpp"
 
+#include "slalom/scene/course_flight.hpp"
+#include "slalom/scene/course_io.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -24,6 +30,10 @@ using J = nlohmann::ordered_json;
 
 constexpr double kTimeLimitS = 20.0;  // given to plan and export; refusals must come far sooner
 const std::string kBudget = " --time-limit 20";
+// What issue 14 asks of a glTF export of 10,000 gates (2 s), plus reading the course and its plan, with
+// room for a sanitizer build: the bound `slalom export --time-limit` enforces (its watchdog ends the
+// run at the limit, exit 1).
+const std::string kGltfTimeLimit = "4";
 
 struct Timed {
   slalom::test::RunResult result;
@@ -217,18 +227,53 @@ TEST_F(CliHostile, TooManyObstaclesOrGatesAreRefused) {
   expect_refused(course(g).string(), "gates", "10003 gates, more than the 10000");
 }
 
-TEST_F(CliHostile, TenThousandGatesRunOutOfTimeCleanly) {
+// The most gates a course may have, exported as glTF well inside the time limit (issue 14: the assimp
+// writer took 28-39 s for this). The flight is a plan directory written here (a path through every gate
+// in turn, as `slalom plan --out` records it), so that the limit bounds reading and exporting, not
+// flying: the file a viewer reads, with a node per gate.
+TEST_F(CliHostile, TenThousandGatesExportAsGltfWithinTheTimeLimit) {
   J j = base_course();
+  j["world"]["max"] = {4040, 4040, 300};
   j["gates"] = J::array();
-  for (int i = 0; i < 9'998; ++i)
-    j["gates"].push_back({{"id", "G" + std::to_string(i)}, {"position", {60.0 + (i % 90) * 6.0, 60.0 + (i / 90 % 90) * 6.0, 150}}});
+  for (int i = 0; i < 10'000; ++i)
+    j["gates"].push_back({{"id", "G" + std::to_string(i)}, {"position", {40.0 + (i % 100) * 40.0, 40.0 + (i / 100) * 40.0, 150}}});
   const fs::path path = course(j);
-  plant_stale_outputs("export");
-  const Timed t = run_cli("export " + path.string() + " --format gltf --out " + (dir_ / "mission.csv").string() + " --time-limit 3");
-  EXPECT_EQ(t.result.exit_code, 1) << t.result.output;
-  EXPECT_NE(t.result.output.find("time limit of 3 s ran out while"), std::string::npos) << t.result.output;
-  EXPECT_LT(t.seconds, 3.0 + 1.0 + 2.0);
-  expect_no_outputs("10,000 gates");
+  const auto loaded = slalom::scene::load_course(path);
+  ASSERT_TRUE(loaded.course) << loaded.message();
+  fs::create_directories(dir_ / "plan");
+  std::ofstream(dir_ / "plan/report.json") << J{{"course_hash", slalom::scene::course_hash(*loaded.course)}, {"status", "ok"}}.dump();
+  std::ofstream csv(dir_ / "plan/trajectory.csv");
+  csv << "t,x,y,z,yaw_deg,pitch_deg,roll_deg\n";
+  Eigen::Vector3d at = loaded.course->start.position;
+  double t = 0;
+  for (const auto& g : loaded.course->gates) {
+    const Eigen::Vector3d step = g.position - at;
+    const int samples = std::max(1, static_cast<int>(step.norm() / 10.0));
+    for (int k = 0; k < samples; ++k, t += 0.5) {
+      const Eigen::Vector3d p = at + step * (static_cast<double>(k) / samples);
+      csv << t << ',' << p.x() << ',' << p.y() << ',' << p.z() << ",0,0,0\n";
+    }
+    at = g.position;
+  }
+  csv.close();
+
+  const fs::path glb = dir_ / "mission.glb";
+  const Timed t_run = run_cli("export " + path.string() + " --from " + (dir_ / "plan").string() + " --format gltf --out " +
+                              glb.string() + " --time-limit " + kGltfTimeLimit);
+  ASSERT_EQ(t_run.result.exit_code, 0) << t_run.result.output;
+  const auto v = slalom::test::run_command("node " + std::string(SLALOM_SOURCE_DIR) + "/tests/tools/node/validate-gltf.mjs " + glb.string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("errors 0,"), std::string::npos) << v.output;
+  // The JSON chunk (glTF 2.0 binary container: a 12-byte header, then its length and type) names every gate.
+  std::ifstream in(glb, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 20u);
+  std::uint32_t length = 0;
+  for (int i = 3; i >= 0; --i) length = (length << 8) | static_cast<unsigned char>(bytes[12 + static_cast<std::size_t>(i)]);
+  const J doc = J::parse(bytes.substr(20, length));
+  std::size_t gate_nodes = 0;
+  for (const auto& n : doc["nodes"]) gate_nodes += n["name"].get<std::string>().starts_with("G") && n.contains("mesh");
+  EXPECT_EQ(gate_nodes, 10'000u);
 }
 
 TEST_F(CliHostile, AnOverflowingNumberNamesLineAndField) {

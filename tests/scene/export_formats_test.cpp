@@ -191,9 +191,9 @@ TEST_F(NodeReaders, GltfPassesTheKhronosValidator) {
   }
   EXPECT_TRUE(fs::exists(dir_ / "mission.bin")) << "the .gltf's buffer sits beside it";
   const json gltf = json::parse(std::ifstream(dir_ / "mission.gltf"));
-  // One mesh per material: ground, known and unknown obstacles (the mesh is not exported), the gates,
-  // start, flown path.
-  EXPECT_EQ(gltf["meshes"].size(), 6u);
+  // Ground, known box, unknown sphere (the mesh obstacle is not exported), a hoop for each of the two
+  // gate radii, start, flown path.
+  EXPECT_EQ(gltf["meshes"].size(), 7u);
 }
 
 TEST_F(NodeReaders, GltfValidatorCatchesABrokenFile) {

@@ -49,9 +49,9 @@ struct MissionExportError : std::runtime_error {
 std::string mission_text(const Course& course, std::span<const planning::AircraftState> flown, ExportFormat format);
 
 // Writes the export to `path`. gltf: a `.glb` path gives one binary file, any other a `.gltf` JSON
-// file with its buffer beside it (same name, `.bin`). Atomic: written to a temporary file (or folder)
-// beside `path` and renamed, so a reader never sees part of an export and a failed one leaves nothing.
-// Throws MissionExportError naming the file.
+// file with its buffer beside it (same name, `.bin`). Atomic: written to a temporary file beside `path`
+// and renamed (a .gltf's .bin first), so a reader never sees part of an export and a failed one leaves
+// nothing. Throws MissionExportError naming the file.
 void export_mission(const Course& course, std::span<const planning::AircraftState> flown, ExportFormat format,
                     const std::filesystem::path& path);
 

@@ -60,17 +60,11 @@ class StagedOutputs {
   ~StagedOutputs();
 
   void stage(const std::filesystem::path& path, std::string_view bytes);  // FileWriteError
-  // Moves a file already written (e.g. by a third-party exporter) into the set.
-  void adopt(const std::filesystem::path& temporary, const std::filesystem::path& path);
   void commit();  // FileWriteError; the files renamed so far stay
 
  private:
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_;  // temporary, target
 };
-
-// Creates an empty folder beside `path` ("<folder>/.<name>.XXXXXX") for outputs that come as several
-// files; FileWriteError when it cannot.
-std::filesystem::path make_temporary_folder_beside(const std::filesystem::path& path);
 
 // Removes the files a failed run would have written, so that no earlier run's output is mistaken for its
 // own. Missing files are fine; returns the ones that could not be removed.
