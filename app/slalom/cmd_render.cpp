@@ -1,6 +1,7 @@
 // `slalom render`: the 3D view drawn headlessly (EGL surfaceless, no X server) to a PNG.
 #if SLALOM_HAVE_RENDER
 
+#include "budget.hpp"
 #include "command.hpp"
 #include "course_job.hpp"
 
@@ -12,13 +13,18 @@
 #include "slalom/ui/debugger/trace_player_overlays.hpp"
 
 #include "slalom/scene/environment.hpp"
+#include "slalom/scene/safe_file.hpp"
 
 #include "slalom/planning/primitive_generator.hpp"
+
+#include <QBuffer>
+#include <QByteArray>
 
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -129,6 +135,8 @@ std::pair<ui::Overlays, ui::Camera> inspector_view(const scene::Course& course, 
 
 int run_render(std::span<const std::string_view> raw) {
   auto flags = flight_flags();
+  flags.insert(input_flags().begin(), input_flags().end());
+  flags.insert(budget_flags().begin(), budget_flags().end());
   flags.insert({"--out", "--size", "--view", "--mode", "--at"});
   const Args args(raw, flags, {"--no-path"});
   const std::string path = args.positional_at(0, "COURSE");
@@ -140,10 +148,18 @@ int run_render(std::span<const std::string_view> raw) {
   const double at = args.number("--at", 1.0);
   if (!(at >= 0.0 && at <= 1.0)) throw UsageError{"--at expects a fraction of the search from 0 to 1"};
 
-  const scene::FlightOptions options = flight_options(args);
+  scene::FlightOptions options = flight_options(args);
+  const scene::FileLimits limits = file_limits(args);
+  const ResourceBudget budget = budget_from(args);
 
-  const auto course = load_course_or_report(path);
+  // A failed render leaves no PNG that could pass for its own.
+  if (!remove_earlier_outputs("slalom render", {out})) return kExitBadInput;
+  const BudgetGuard guard(budget, "slalom render", {out});
+  options.cancel = guard.cancel();
+
+  const auto course = load_course_or_report(path, std::cerr, limits);
   if (!course) return kExitBadInput;
+  set_phase("building the scene");
   const ui::RenderScene scene = ui::make_render_scene(*course, std::filesystem::path(path).parent_path().string());
   for (const std::string& problem : scene.problems) std::cerr << problem << "\n";
   if (!scene.problems.empty()) return kExitBadInput;  // a mesh or map file that cannot be read
@@ -158,19 +174,45 @@ int run_render(std::span<const std::string_view> raw) {
           overlays = flight_overlays(*flight);
         }
         break;
-      case RenderMode::search_global: overlays = global_search_overlays(*course, path, options, at); break;
-      case RenderMode::search_local: overlays = local_search_overlays(*course, path, options, at); break;
-      case RenderMode::inspector: std::tie(overlays, camera) = inspector_view(*course, options, view, size); break;
+      case RenderMode::search_global:
+        set_phase("recording the global search");
+        overlays = global_search_overlays(*course, path, options, at);
+        break;
+      case RenderMode::search_local:
+        set_phase("recording the local search");
+        overlays = local_search_overlays(*course, path, options, at);
+        break;
+      case RenderMode::inspector:
+        set_phase("building the lattice inspector");
+        std::tie(overlays, camera) = inspector_view(*course, options, view, size);
+        break;
     }
   } catch (const UsageError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // main() names the phase that ran out of memory
   } catch (const std::exception& e) {
     std::cerr << "slalom render: " << path << ": " << e.what() << "\n";
     return kExitBadInput;
   }
+  if (guard.expired()) {  // the flight was cancelled: its path is not the one asked for
+    std::cerr << "slalom render: " << path << ": " << guard.expiry_message() << "; nothing written\n";
+    return kExitOutOfBudget;
+  }
+  set_phase("rendering");
   const QImage image = camera ? ui::render_image(scene, overlays, *camera, size) : ui::render_image(scene, overlays, view, size);
-  if (!image.save(QString::fromStdString(out), "PNG")) {
-    std::cerr << "slalom render: " << out << ": cannot write the PNG file\n";
+  set_phase("writing the PNG");
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) {
+    std::cerr << "slalom render: " << out << ": cannot encode the PNG image\n";
+    return kExitBadInput;
+  }
+  try {
+    scene::write_file_atomically(out, std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+  } catch (const scene::FileWriteError& e) {
+    std::cerr << "slalom render: " << e.what() << "\n";
     return kExitBadInput;
   }
   std::cout << out << ": " << size.width_px << "x" << size.height_px << "\n";
@@ -181,7 +223,7 @@ const bool registered = register_command({
     "render",
     "draw the 3D view of a course to a PNG, headless",
     "usage: slalom render COURSE --out FILE.png [--size WxH] [--view iso|top|side]\n"
-    "                     [--mode flight|search-global|search-local|inspector] [--at FRACTION]\n\n"
+    "                     [--mode flight|search-global|search-local|inspector] [--at FRACTION] [options]\n\n"
     "Renders COURSE offscreen (OpenGL through EGL on Mesa's surfaceless platform: no X server or DISPLAY\n"
     "needed) with the renderer of slalom-studio, framed from the chosen view, and writes a PNG.\n"
     "  --size WxH   image size in pixels (default 1280x720)\n"
@@ -197,9 +239,11 @@ const bool registered = register_command({
     "                 inspector      the lattice inspector at the start cell (parent: the start heading):\n"
     "                                allowed moves, turning circles, the cost-to-go slice; framed on it\n"
     "  --at F       how far into the recorded search, 0 (start) to 1 (finished, default)\n\n"
-    + std::string(kFlightOptionsHelp) + "\n"
-    "Exits 0 on success, 2 on a bad course (or a mesh or map it references), bad options or an unwritable\n"
-    "output file.\n",
+    "The PNG is written whole or not at all (a temporary file beside it, renamed); a run that fails\n"
+    "removes FILE.\n\n"
+    + std::string(kFlightOptionsHelp) + kInputOptionsHelp + kBudgetHelp +
+    "\nExits 0 on success, 1 out of time or memory (the phase named, nothing written), 2 on a bad course (or\n"
+    "a mesh or map it references), bad options or an unwritable output file.\n",
     run_render,
 });
 

@@ -448,6 +448,37 @@ TEST_F(CliHostile, AMemoryLimitStopsTheRunNamingThePhase) {
   expect_no_outputs("memory limit");
 }
 
+TEST_F(CliHostile, RenderStopsAtItsBudgetNamingThePhase) {
+  if (run_cli("--help").result.output.find("  render") == std::string::npos) GTEST_SKIP() << "built without ui/";
+  const fs::path png = dir_ / "view.png";
+  const auto render = [&](const std::string& course_path, const std::string& budget) {
+    write("view.png", "stale\n");
+    return run_cli("render " + course_path + " --out " + png.string() + " --size 160x100 " + budget);
+  };
+  const std::string course_path = std::string(SLALOM_SOURCE_DIR) + "/assets/courses/default.course.json";
+  const Timed slow = render(course_path, "--time-limit 0.3");
+  EXPECT_EQ(slow.result.exit_code, 1) << slow.result.output;
+  EXPECT_NE(slow.result.output.find("slalom render: "), std::string::npos) << slow.result.output;
+  EXPECT_NE(slow.result.output.find("time limit of 0.3 s ran out while "), std::string::npos) << slow.result.output;
+  EXPECT_LT(slow.seconds, 0.3 + 1.0 + 2.0);
+  EXPECT_FALSE(fs::exists(png)) << "the earlier PNG is removed";
+  expect_no_outputs("render time limit");
+#if !defined(__SANITIZE_ADDRESS__)
+  J j = base_course();  // as in AMemoryLimitStopsTheRunNamingThePhase
+  j["world"]["max"] = {3000, 3000, 320};
+  j["obstacles"].push_back({{"type", "box"}, {"min", {1000, 1000, 0}}, {"max", {2900, 2900, 40}}, {"known", true}});
+  const Timed big = render(course(j).string(), "--memory-limit 300" + kBudget);
+  EXPECT_EQ(big.result.exit_code, 1) << big.result.output;
+  EXPECT_NE(big.result.output.find("slalom render: out of memory while building the map"), std::string::npos) << big.result.output;
+  EXPECT_FALSE(fs::exists(png));
+  expect_no_outputs("render memory limit");
+#endif
+  const Timed fine = render(course_path, kBudget + " --memory-limit 8192");
+  EXPECT_EQ(fine.result.exit_code, 0) << fine.result.output;
+  EXPECT_TRUE(fs::exists(png)) << "the budget flags do not stop a render that fits";
+  EXPECT_EQ(run_cli("render " + course_path + " --out " + png.string() + " --time-limit 0").result.exit_code, 2);
+}
+
 TEST_F(CliHostile, BadBudgetsAreUsageErrors) {
   for (const char* option : {"--time-limit 0", "--time-limit -1", "--memory-limit 10", "--memory-limit x", "--max-course-mb 0"}) {
     const Timed t = run_cli("plan x.course.json --out " + (dir_ / "out").string() + " " + option);
