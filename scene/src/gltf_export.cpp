@@ -177,14 +177,20 @@ Eigen::Quaterniond gate_rotation(const Gate& g) {
 // one radius share their hoop.
 gltf::Builder course_asset(const Course& course, std::span<const planning::AircraftState> flown) {
   gltf::Builder b;
-  const int ground = b.add_material("ground", {0.45f, 0.55f, 0.40f, 1.0f});
-  const int known = b.add_material("known obstacle", {0.55f, 0.55f, 0.58f, 1.0f});
-  const int unknown = b.add_material("unknown obstacle", {0.85f, 0.25f, 0.2f, 1.0f});
-  const int gate = b.add_material("gate", {1.0f, 0.6f, 0.0f, 1.0f});
-  const int start = b.add_material("start", {0.2f, 0.8f, 0.2f, 1.0f});
-  const int path = b.add_material("flown path", {0.15f, 0.35f, 0.95f, 1.0f});
+  // Materials and meshes are made the first time a node needs them: the validator reports unused ones.
+  std::map<std::string_view, int> materials;
+  const auto material = [&](std::string_view name, const std::array<float, 4>& rgba) {
+    const auto [it, added] = materials.try_emplace(name, -1);
+    if (added) it->second = b.add_material(name, rgba);
+    return it->second;
+  };
+  const auto ground = [&] { return material("ground", {0.45f, 0.55f, 0.40f, 1.0f}); };
+  const auto known = [&] { return material("known obstacle", {0.55f, 0.55f, 0.58f, 1.0f}); };
+  const auto unknown = [&] { return material("unknown obstacle", {0.85f, 0.25f, 0.2f, 1.0f}); };
+  const auto gate = [&] { return material("gate", {1.0f, 0.6f, 0.0f, 1.0f}); };
+  const auto start = [&] { return material("start", {0.2f, 0.8f, 0.2f, 1.0f}); };
+  const auto path = [&] { return material("flown path", {0.15f, 0.35f, 0.95f, 1.0f}); };
 
-  // Meshes made the first time a node needs them.
   std::optional<Geometry> cube, sphere;
   std::map<std::pair<int, int>, int> shape_meshes;  // (0 cube | 1 sphere, material) -> mesh
   const auto shape_mesh = [&](bool is_sphere, int material, const char* name) {
@@ -196,11 +202,12 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
   };
 
   const Eigen::Quaterniond z_up_to_y_up(Eigen::AngleAxisd(-std::numbers::pi / 2, Vector3d::UnitX()));
-  const int root = b.add_node({.name = course.name.empty() ? "course" : course.name, .mesh = std::nullopt, .translation = Vector3d::Zero(), .rotation = z_up_to_y_up});
+  const int root = b.add_node(
+      {.name = course.name.empty() ? "course" : course.name, .mesh = std::nullopt, .translation = Vector3d::Zero(), .rotation = z_up_to_y_up});
 
   const WorldBounds& w = course.world;
   const Vector3d ground_min = w.min - Vector3d(0, 0, 0.5);
-  b.add_node({.name = "ground", .mesh = shape_mesh(false, ground, "ground"), .translation = ground_min,
+  b.add_node({.name = "ground", .mesh = shape_mesh(false, ground(), "ground"), .translation = ground_min,
               .scale = Vector3d(w.max.x(), w.max.y(), w.min.z()) - ground_min},
              root);
 
@@ -209,7 +216,7 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
     const int obstacles = group("obstacles");
     for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
       const Obstacle& o = course.obstacles[i];
-      const int material = o.known ? known : unknown;
+      const int material = o.known ? known() : unknown();
       const std::string name = "obstacles[" + std::to_string(i) + "]";
       if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
         b.add_node({.name = name, .mesh = shape_mesh(false, material, o.known ? "known box" : "unknown box"),
@@ -232,19 +239,19 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
         const Geometry geometry = add_geometry(b, gate_ring(g.radius));
         char name[48];
         std::snprintf(name, sizeof name, "gate hoop, radius %g", g.radius);
-        it->second = b.add_mesh(name, {geometry.positions, geometry.normals, geometry.indices, gate});
+        it->second = b.add_mesh(name, {geometry.positions, geometry.normals, geometry.indices, gate()});
       }
       b.add_node({.name = g.id, .mesh = it->second, .translation = g.position, .rotation = gate_rotation(g)}, gates);
     }
   }
 
-  b.add_node({.name = "start", .mesh = shape_mesh(true, start, "start"), .translation = course.start.position,
+  b.add_node({.name = "start", .mesh = shape_mesh(true, start(), "start"), .translation = course.start.position,
               .scale = Vector3d::Constant(2.0)},
              root);
 
   if (const std::vector<Vector3d> points = path_points(flown); points.size() >= 2) {
     const Geometry g = add_geometry(b, path_tube(points, 0.5));
-    b.add_node({.name = "flown path", .mesh = b.add_mesh("flown path", {g.positions, g.normals, g.indices, path})}, root);
+    b.add_node({.name = "flown path", .mesh = b.add_mesh("flown path", {g.positions, g.normals, g.indices, path()})}, root);
   }
   return b;
 }

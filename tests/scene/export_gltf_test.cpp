@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -261,6 +262,25 @@ TEST_F(GltfExport, TheGltfFormNamesItsBufferAndHoldsTheSameAsset) {
             glb_->bin.substr(0, glb_->doc["buffers"][0]["byteLength"]));
   doc["buffers"][0].erase("uri");
   EXPECT_EQ(doc, glb_->doc);
+}
+
+// Names as a course may hold them (quotes, backslashes, any script) reach the nodes as they are; bytes
+// that are not UTF-8 (possible from the GUI) become U+FFFD instead of failing the export. A course with
+// no unknown obstacle has no material for them (the validator reports unused objects).
+TEST_F(GltfExport, NamesAreKeptAndOnlyUsedMaterialsWritten) {
+  Course c = course_;
+  c.obstacles.resize(1);  // the known box
+  c.gates[0].id = "Tor \"\u00fcber\" \\ \u2192 \U0001F680";
+  c.gates[1].id = "bad \xff byte";
+  export_mission(c, flight_, ExportFormat::gltf, dir_ / "names.glb");
+  const Glb glb(read_bytes(dir_ / "names.glb"));
+  const auto placed = glb.placed();
+  EXPECT_TRUE(placed.contains(c.gates[0].id));
+  EXPECT_TRUE(placed.contains("bad \uFFFD byte"));
+  std::set<int> used;
+  for (const json& m : glb.doc["meshes"]) used.insert(m["primitives"][0]["material"].get<int>());
+  EXPECT_EQ(used.size(), glb.doc["materials"].size());
+  for (const json& m : glb.doc["materials"]) EXPECT_NE(m["name"], "unknown obstacle");
 }
 
 TEST_F(GltfExport, AGltfNamedLikeItsBufferIsRefused) {
