@@ -11,6 +11,8 @@ template <class... Fs>
 struct Overloaded : Fs... {
   using Fs::operator()...;
 };
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;  // clang 14 (the fuzz build) does not deduce aggregates yet
 
 int count_of(const Course& course, ItemRef::Kind kind) {
   switch (kind) {

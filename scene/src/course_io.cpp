@@ -136,7 +136,8 @@ void read_fields(Reader& r, const Json& object, const std::string& path, const s
         },
         f.member);
   }
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     const bool known = std::any_of(table.begin(), table.end(), [&](const auto& f) { return f.name == key; }) ||
                        std::find(extra.begin(), extra.end(), key) != extra.end();
     if (!known) r.warning(join(path, key), "unknown field, ignored");
