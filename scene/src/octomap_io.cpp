@@ -5,7 +5,11 @@
 #include "slalom/scene/safe_file.hpp"
 #include "stderr_capture.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
 
 namespace slalom::scene {
 
@@ -13,9 +17,33 @@ namespace detail {
 
 void check_octomap_header(std::istream& in, const std::string& name) {
   constexpr std::string_view kMagic = "# Octomap OcTree binary file";
+  const auto malformed = [&](const std::string& why) { return OctomapLoadError("map '" + name + "': malformed: " + why); };
   std::string head(kMagic.size(), '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  if (!in || head != kMagic) throw OctomapLoadError("map '" + name + "': malformed: not an OctoMap binary (.bt) file");
+  if (!in || head != kMagic) throw malformed("not an OctoMap binary (.bt) file");
+  // The rest of the header as OctoMap reads it ("id", "size", "res", up to "data"), in short lines, so
+  // that `validate` refuses what the map reader would without reading the tree.
+  constexpr int kMaxLines = 64;
+  constexpr std::streamsize kMaxLine = 1024;
+  std::string id;
+  double res = std::numeric_limits<double>::quiet_NaN();
+  char line[kMaxLine];
+  in.getline(line, kMaxLine);  // the magic line's end
+  for (int n = 2; n <= kMaxLines; ++n) {
+    if (!in.getline(line, kMaxLine)) throw malformed("header line " + std::to_string(n) + ": too long, or the file ends before 'data'");
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key.empty() || key.starts_with('#')) continue;
+    if (key == "data") {
+      if (id != "OcTree") throw malformed("header: the tree is '" + id + "', not an OcTree");
+      if (!(res > 0.0) || !std::isfinite(res)) throw malformed("header: 'res' is missing, or not a resolution greater than 0");
+      return;
+    }
+    if (key == "id") words >> id;
+    else if (key == "res" && !(words >> res)) res = std::numeric_limits<double>::quiet_NaN();
+  }
+  throw malformed("header: no 'data' line in its first " + std::to_string(kMaxLines) + " lines");
 }
 
 std::unique_ptr<octomap::OcTree> read_octree(std::istream& in, const std::string& name) {

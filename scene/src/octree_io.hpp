@@ -14,7 +14,8 @@
 
 namespace slalom::scene::detail {
 
-// OctomapLoadError unless the stream starts with the `.bt` header line; reads past it.
+// OctomapLoadError unless the stream starts with a `.bt` header (the magic line, an OcTree `id`, a
+// `res` greater than 0, then `data`); reads past it.
 void check_octomap_header(std::istream& in, const std::string& name);
 
 // The tree of a `.bt` stream or file; throws OctomapLoadError naming `name` or the file.

@@ -1,6 +1,7 @@
 #include "slalom/scene/course_io.hpp"
 #include "slalom/scene/environment.hpp"
 #include "slalom/scene/octomap_io.hpp"
+#include "slalom/scene/course_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -188,6 +189,39 @@ TEST(OctomapIo, MissingBrokenAndTruncatedMapsNameTheFile) {
   const std::string bytes = read_all(kGeb079);
   std::istringstream truncated(bytes.substr(0, bytes.size() / 2));
   expect_error([&] { read_octomap_summary(truncated, "half.bt"); }, "half.bt", "truncated");
+}
+
+// The header is checked without reading the tree (check_course_files, as `validate` runs it): a header
+// OctoMap's reader would refuse is refused there too, each with its reason, and by the reader; the real
+// map's header passes.
+TEST(OctomapIo, TheHeaderCheckRefusesWhatTheReaderWould) {
+  const std::string magic = "# Octomap OcTree binary file\n";
+  struct Case {
+    std::string header, reason;
+  };
+  const std::vector<Case> cases{{"id ColorOcTree\nsize 1\nres 0.1\ndata\n", "not an OcTree"},
+                                {"id OcTree\nsize 1\nres 0\ndata\n", "'res'"},
+                                {"id OcTree\nsize 1\nres -2\ndata\n", "'res'"},
+                                {"id OcTree\nsize 1\nres nan\ndata\n", "'res'"},
+                                {"id OcTree\nsize 1\ndata\n", "'res'"},
+                                {"id OcTree\nsize 1\nres 0.1\n", "ends before 'data'"},
+                                {"id OcTree\n" + std::string(5000, 'x'), "too long"},
+                                {std::string(100, '\n'), "no 'data' line"}};
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "header-check.bt";
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.header.substr(0, 40));
+    const std::string bytes = magic + c.header + std::string(8, '\0');
+    std::ofstream(file, std::ios::binary) << bytes;
+    const std::vector<Problem> problems = check_course_files(map_course(file), {});
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].field, "octomap.file");
+    EXPECT_NE(problems[0].message.find("malformed: "), std::string::npos) << problems[0].message;
+    EXPECT_NE(problems[0].message.find(c.reason), std::string::npos) << problems[0].message;
+    std::istringstream in(bytes);
+    EXPECT_THROW(read_octomap_summary(in, "h.bt"), OctomapLoadError);
+  }
+  std::filesystem::remove(file);
+  EXPECT_TRUE(check_course_files(map_course(kGeb079), {}).empty());
 }
 
 }  // namespace
