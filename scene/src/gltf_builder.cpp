@@ -9,8 +9,8 @@ namespace slalom::scene::gltf {
 
 namespace {
 
-constexpr int kFloat = 5126;
-constexpr int kUnsignedInt = 5125;
+constexpr int kComponentFloat = 5126;
+constexpr int kComponentUnsignedInt = 5125;
 
 const char* accessor_type(int components) {
   switch (components) {
@@ -31,7 +31,7 @@ void append_u32(std::string& out, std::uint32_t v) {
 
 // JSON never fails on a name that is not UTF-8 (a course typed in the GUI may hold one): such bytes
 // become U+FFFD.
-std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+std::string json_text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
 }  // namespace
 
@@ -55,7 +55,7 @@ int Builder::add_floats(std::span<const float> values, int components, Target ta
   }
   const int view = add_buffer_view(std::as_bytes(values), target);
   accessors_.push_back({{"bufferView", view},
-                        {"componentType", kFloat},
+                        {"componentType", kComponentFloat},
                         {"count", values.size() / static_cast<std::size_t>(components)},
                         {"type", accessor_type(components)},
                         {"min", lo},
@@ -71,7 +71,7 @@ int Builder::add_vec3s(std::span<const Eigen::Vector3f> values) {
 int Builder::add_indices(std::span<const std::uint32_t> indices) {
   assert(!indices.empty() && indices.size() % 3 == 0);
   const int view = add_buffer_view(std::as_bytes(indices), Target::indices);
-  accessors_.push_back({{"bufferView", view}, {"componentType", kUnsignedInt}, {"count", indices.size()}, {"type", "SCALAR"}});
+  accessors_.push_back({{"bufferView", view}, {"componentType", kComponentUnsignedInt}, {"count", indices.size()}, {"type", "SCALAR"}});
   return static_cast<int>(accessors_.size() - 1);
 }
 
@@ -126,7 +126,7 @@ nlohmann::json Builder::document(std::optional<std::string_view> buffer_uri) con
 }
 
 std::string Builder::glb() const {
-  std::string json = dump(document(std::nullopt));
+  std::string json = json_text(document(std::nullopt));
   json.resize((json.size() + 3) & ~std::size_t{3}, ' ');  // chunks are 4-byte aligned: JSON with spaces
   const std::size_t bin = (buffer_.size() + 3) & ~std::size_t{3};  // the binary one with zeros
   const std::size_t total = 12 + 8 + json.size() + (buffer_.empty() ? 0 : 8 + bin);
@@ -148,7 +148,7 @@ std::string Builder::glb() const {
   return out;
 }
 
-std::string Builder::gltf_json(std::string_view buffer_uri) const { return dump(document(buffer_uri)); }
+std::string Builder::gltf_json(std::string_view buffer_uri) const { return json_text(document(buffer_uri)); }
 
 std::string uri_encode(std::string_view name) {
   static constexpr char kHex[] = "0123456789ABCDEF";
