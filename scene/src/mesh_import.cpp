@@ -23,6 +23,19 @@ constexpr std::size_t kHeadBytes = 64 * 1024;  // where a PLY header must end
 constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                             aiProcess_SortByPType;
 
+// The post-processing of kFlags on a scene read without it, once no face is empty: Debian's assimp 5.2
+// aborts the whole process (an ai_assert in Triangulate) on a face with no vertices, which a PLY face
+// whose count is not a number gives (found by fuzz_mesh). nullptr (with the importer's error) as
+// ReadFile gives.
+const aiScene* post_processed(Assimp::Importer& importer, const aiScene* raw, const std::string& name) {
+  if (raw == nullptr) return nullptr;
+  for (unsigned m = 0; m < raw->mNumMeshes; ++m)
+    for (unsigned f = 0; f < raw->mMeshes[m]->mNumFaces; ++f)
+      if (raw->mMeshes[m]->mFaces[f].mNumIndices == 0)
+        throw MeshImportError("mesh '" + name + "': malformed: face " + std::to_string(f) + " has no vertices");
+  return importer.ApplyPostProcessing(kFlags);
+}
+
 TriangleMesh collect(const aiScene* scene, const Assimp::Importer& importer, const std::string& name) {
   if (scene == nullptr) throw MeshImportError("mesh '" + name + "': malformed: " + importer.GetErrorString());
   TriangleMesh mesh;
@@ -92,7 +105,7 @@ TriangleMesh load_mesh(const std::filesystem::path& file, std::uint64_t max_byte
   head.resize(static_cast<std::size_t>(in.gcount()));
   check_ply_header(head, name);
   Assimp::Importer importer;
-  const aiScene* scene = configured(importer).ReadFile(name, kFlags);
+  const aiScene* scene = post_processed(importer, configured(importer).ReadFile(name, 0), name);
   return collect(scene, importer, name);
 }
 
@@ -101,7 +114,8 @@ TriangleMesh load_mesh_from_memory(std::span<const std::byte> data, const std::s
   if (data.empty()) throw MeshImportError("mesh '" + name + "': empty data");
   check_ply_header(std::string_view(reinterpret_cast<const char*>(data.data()), std::min(data.size(), kHeadBytes)), name);
   Assimp::Importer importer;
-  const aiScene* scene = configured(importer).ReadFileFromMemory(data.data(), data.size(), kFlags, extension_hint.c_str());
+  const aiScene* scene =
+      post_processed(importer, configured(importer).ReadFileFromMemory(data.data(), data.size(), 0, extension_hint.c_str()), name);
   return collect(scene, importer, name);
 }
 

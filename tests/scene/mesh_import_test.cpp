@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <set>
 #include <string>
@@ -148,6 +150,28 @@ TEST(MeshImport, MalformedPlyHeadersAreRefusedNotHung) {
     EXPECT_THROW(load_mesh_from_memory(std::as_bytes(std::span(bytes.data() + 1, bytes.size() - 1)), "ply", name),
                  MeshImportError);
   }
+}
+
+// fuzz_mesh's finding: a PLY face whose count is not a number is a face of no vertices, on which
+// assimp's Triangulate asserts and aborts the process. Refused as malformed, from memory and from a file.
+TEST(MeshImport, AFaceWithNoVerticesIsMalformedNotAnAbort) {
+  std::ifstream in(std::filesystem::path(SLALOM_SOURCE_DIR) / "tests/fuzz/corpus/mesh/regression_ply_empty_face", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const std::string ply = bytes.substr(1);  // after the fuzzer's format byte
+  const auto expect_malformed = [](const std::function<TriangleMesh()>& load) {
+    try {
+      load();
+      ADD_FAILURE() << "accepted";
+    } catch (const MeshImportError& e) {
+      EXPECT_NE(std::string(e.what()).find("malformed: face 4 has no vertices"), std::string::npos) << e.what();
+    }
+  };
+  expect_malformed([&] { return load_mesh_from_memory(std::as_bytes(std::span(ply.data(), ply.size())), "ply", "empty_face.ply"); });
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "empty_face.ply";
+  std::ofstream(file, std::ios::binary) << ply;
+  expect_malformed([&] { return load_mesh(file); });
+  std::filesystem::remove(file);
 }
 
 }  // namespace
