@@ -10,12 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -39,22 +37,13 @@ TEST(CliStressCourses, SixtyStressCoursesAreFlownValidly) {
     fs::create_directories(dir);
     slalom::scene::save_course(courses.back(), dir / "course.json");
   }
-  // Two flights at a time: the machine's two cores.
-  std::vector<slalom::test::RunResult> runs(seeds.size());
-  std::atomic<std::size_t> next{0};
-  {
-    std::vector<std::jthread> workers;
-    for (int w = 0; w < 2; ++w)
-      workers.emplace_back([&] {
-        for (std::size_t i = next++; i < seeds.size(); i = next++) {
-          const fs::path dir = course_dir(seeds[i]);
-          // The flights are deterministic; the wall-time watchdog (120 s by default) is for hangs, and on
-          // a shared machine an F-16 course of 5-7 s CPU takes minutes of wall time.
-          runs[i] = slalom::test::run_command(std::string(SLALOM_CLI) + " plan " + (dir / "course.json").string() +
-                                              " --out " + (dir / "out").string() + " --time-limit 3600");
-        }
-      });
-  }
+  // The flights are deterministic; the wall-time watchdog (120 s by default) is for hangs, and on a shared
+  // machine an F-16 course of 5-7 s CPU takes minutes of wall time.
+  std::vector<std::string> commands;
+  for (const std::uint32_t seed : seeds)
+    commands.push_back(std::string(SLALOM_CLI) + " plan " + (course_dir(seed) / "course.json").string() + " --out " +
+                       (course_dir(seed) / "out").string() + " --time-limit 3600");
+  const auto runs = slalom::test::run_commands_two_at_a_time(commands);
   std::size_t f16 = 0;
   const std::set<std::string> approaches{"refined", "shot", "come_around", "route"};
   for (std::size_t i = 0; i < seeds.size(); ++i) {

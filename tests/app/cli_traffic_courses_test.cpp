@@ -11,14 +11,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -66,19 +64,11 @@ TEST(CliTrafficCourses, FiftyCrossingTrafficCoursesAreFlownWithoutContact) {
     fs::create_directories(dir);
     slalom::scene::save_course(courses.back(), dir / "course.json");
   }
-  std::vector<slalom::test::RunResult> runs(courses.size());
-  std::atomic<std::size_t> next{0};
-  {
-    std::vector<std::jthread> workers;
-    for (int w = 0; w < 2; ++w)
-      workers.emplace_back([&] {
-        for (std::size_t i = next++; i < courses.size(); i = next++) {
-          const fs::path dir = traffic_dir(static_cast<std::uint32_t>(i + 1));
-          runs[i] = slalom::test::run_command(std::string(SLALOM_CLI) + " plan " + (dir / "course.json").string() +
-                                              " --out " + (dir / "out").string());
-        }
-      });
-  }
+  std::vector<std::string> commands;
+  for (std::uint32_t seed = 1; seed <= kCourses; ++seed)
+    commands.push_back(std::string(SLALOM_CLI) + " plan " + (traffic_dir(seed) / "course.json").string() + " --out " +
+                       (traffic_dir(seed) / "out").string());
+  const auto runs = slalom::test::run_commands_two_at_a_time(commands);
   std::size_t clean = 0, detoured_courses = 0, movers = 0, detoured_movers = 0;
   double closest = 1e9;
   std::vector<std::string> unclean;
