@@ -12,6 +12,7 @@
 #   script                    bsdutils (Essential): the progress tests give the CLI a terminal
 #   cpack, dpkg-deb           cmake and dpkg (Essential): the installed_deb test builds and unpacks the .deb;
 #   dpkg-shlibdeps, strip     dpkg-dev and binutils (build-essential): cpack's Depends and stripping
+#   file                      file: cpack runs it to find the binaries whose libraries make the Depends
 #   gzip                      gzip (Essential): the build compresses the man page
 #   desktop-file-validate     desktop-file-utils: the installed_deb test checks the menu entry
 #   sh, env, cmake, ctest     the base system and cmake
@@ -30,7 +31,7 @@ packages=(
 if ((with_tests)); then
   # OMPL is the tests' and benchmarks' reference planner, never linked by the product.
   packages+=(
-    libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth desktop-file-utils
+    libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth desktop-file-utils file
     libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   )
   command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
