@@ -1,6 +1,7 @@
 #include "plan_dir.hpp"
 
 #include "slalom/planning/global_planner.hpp"
+#include "slalom/planning/angle_constants.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using planning::kDegToRad;
 constexpr const char* kTrajectoryHeader = "t,x,y,z,yaw_deg,pitch_deg,roll_deg";
 
 void write_file(const fs::path& path, const std::string& text) {

@@ -1,4 +1,5 @@
 #include "slalom/scene/course_checks.hpp"
+#include "slalom/planning/angle_constants.hpp"
 
 #include "slalom/scene/course_flight.hpp"
 
@@ -14,7 +15,7 @@
 namespace slalom::scene {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using planning::kDegToRad;
 
 std::string fixed1(double v) {
   char buffer[32];

@@ -1,4 +1,5 @@
 #include "slalom/scene/course_flight.hpp"
+#include "slalom/planning/angle_constants.hpp"
 
 #include "slalom/scene/course_io.hpp"
 #include "slalom/scene/course_validation.hpp"
@@ -28,7 +29,7 @@ namespace slalom::scene {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using planning::kDegToRad;
 
 }  // namespace
 

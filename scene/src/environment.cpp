@@ -1,4 +1,5 @@
 #include "slalom/scene/environment.hpp"
+#include "slalom/planning/angle_constants.hpp"
 
 #include "octree_io.hpp"
 #include "slalom/scene/mesh_import.hpp"
@@ -24,7 +25,7 @@ constexpr int kMaxCapCells = 255;
 // one block's transform window stays a few MB at any resolution.
 constexpr int kFineCapCells = 34;
 const double kHalfDiagonal = 0.5 * std::sqrt(3.0);
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using planning::kDegToRad;
 
 double distance_to_cube(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (p.cwiseMax(lo).cwiseMin(hi) - p).norm();
