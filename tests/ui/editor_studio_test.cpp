@@ -211,6 +211,27 @@ TEST_F(StudioTest, ImportingAMapBuildsItThereAndShowsWhatItCannotUse) {
   EXPECT_TRUE(w.problems_panel().file_problems().empty());
 }
 
+// Defect 2, a map the builder refuses outright (a .bt cut short, as a failed copy leaves it): one dialog
+// naming the file, and the course as it was: no map, no undo step, nothing drawn.
+TEST_F(StudioTest, AMapTheBuilderRefusesIsSaidAndChangesNothing) {
+  MainWindow& w = *window_;
+  ASSERT_TRUE(w.open_file(kDefault));
+  QFile whole(kMap);
+  ASSERT_TRUE(whole.open(QIODevice::ReadOnly));
+  const QByteArray bytes = whole.readAll();
+  QFile cut(path("cut.bt"));
+  ASSERT_TRUE(cut.open(QIODevice::WriteOnly));
+  cut.write(bytes.left(bytes.size() / 2));
+  cut.close();
+  EXPECT_FALSE(w.import_octomap(path("cut.bt")));
+  ASSERT_EQ(answers_->errors.size(), 1);
+  EXPECT_TRUE(answers_->errors[0].contains("cut.bt")) << answers_->errors[0].toStdString();
+  EXPECT_FALSE(w.document().course().octomap.has_value());
+  EXPECT_FALSE(w.document().can_undo());
+  EXPECT_FALSE(w.document().modified());
+  EXPECT_EQ(w.viewport().drawn_voxels(), 0u);
+}
+
 double area(const QWidget& widget) { return static_cast<double>(widget.width()) * widget.height(); }
 
 // Defect 3: the 3D view stays the largest thing on screen with every debugger open, at both sizes.

@@ -2,6 +2,7 @@
 
 #include "slalom/ui/debugger/trace_player_overlays.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
 #include "slalom/planning/dubins_airplane.hpp"
 
 #include <algorithm>
@@ -9,13 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numbers>
 
 namespace slalom::ui {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 planning::SearchTrace search_with_trace(planning::LocalPlanner& planner, const LocalSearchQuery& query, double& time_ms) {
   planning::SearchTrace trace;
@@ -32,7 +31,7 @@ void circle(Overlays& o, const Eigen::Vector3d& centre, double radius, int axis,
   constexpr int kSides = 32;
   Polyline p{{}, rgba};
   for (int i = 0; i <= kSides; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kSides;
+    const double a = planning::kTwoPi * i / kSides;
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
     d[(axis + 1) % 3] = std::cos(a);
     d[(axis + 2) % 3] = std::sin(a);
@@ -47,11 +46,11 @@ std::optional<LocalSearchQuery> course_local_query(const scene::Course& course, 
   if (course.gates.empty()) return std::nullopt;
   LocalSearchQuery q;
   q.start.position = course.start.position;
-  q.start.yaw = course.start.yaw_deg * kDeg;
-  q.start.pitch = course.start.pitch_deg * kDeg;
+  q.start.yaw = course.start.yaw_deg * planning::kDegToRad;
+  q.start.pitch = course.start.pitch_deg * planning::kDegToRad;
   q.start.speed = course.aircraft.speed;
   const scene::Gate& g = course.gates.front();
-  q.goal.pose = {g.position, g.yaw_deg * kDeg, g.pitch_deg * kDeg};
+  q.goal.pose = {g.position, g.yaw_deg * planning::kDegToRad, g.pitch_deg * planning::kDegToRad};
   q.settings.heuristic = heuristic;
   return q;
 }

@@ -4,6 +4,8 @@
 #include "slalom/ui/debugger/search_controls.hpp"
 #include "slalom/ui/debugger/table_one_chart.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -16,7 +18,6 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
-#include <numbers>
 
 namespace slalom::ui {
 
@@ -24,7 +25,6 @@ using planning::GlobalHeuristicKind;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr GlobalHeuristicKind kHeuristics[] = {GlobalHeuristicKind::euclidean, GlobalHeuristicKind::precomputed,
                                                 GlobalHeuristicKind::precomputed_admissible,
                                                 GlobalHeuristicKind::obstacle_aware};
@@ -37,9 +37,9 @@ planning::GlobalPlanRequest global_request(const scene::Course& course, const pl
   planning::GlobalPlanRequest r;
   r.world_min = course.world.min;
   r.world_max = course.world.max;
-  r.start = {course.start.position, course.start.yaw_deg * kDeg, course.start.pitch_deg * kDeg};
+  r.start = {course.start.position, course.start.yaw_deg * planning::kDegToRad, course.start.pitch_deg * planning::kDegToRad};
   for (const scene::Gate& g : course.gates)
-    r.gates.push_back({g.position, planning::Pose{g.position, g.yaw_deg * kDeg, g.pitch_deg * kDeg}.direction()});
+    r.gates.push_back({g.position, planning::Pose{g.position, g.yaw_deg * planning::kDegToRad, g.pitch_deg * planning::kDegToRad}.direction()});
   r.space = &space;
   r.settings.heuristic = heuristic;
   return r;
