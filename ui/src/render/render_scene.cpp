@@ -79,7 +79,7 @@ RenderScene make_render_scene(const scene::Course& course, const std::string& co
   }
   if (course.octomap) {
     // Placed as the planner's map places it (environment.hpp): turned by yaw_deg, moved by translate,
-    // and only what lies inside the world. The cubes stay axis-aligned, as octovis draws them.
+    // and only what lies inside the world. The renderer turns each cube by yaw_deg too.
     const scene::OctomapRef& ref = *course.octomap;
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(ref.yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     try {

@@ -3,6 +3,8 @@
 #include "shapes.hpp"
 #include "stroke_font.hpp"
 
+#include "slalom/planning/angle_constants.hpp"
+
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
 
@@ -72,8 +74,9 @@ out vec3 v_normal;
 out vec3 v_world;
 out float v_height;  // voxels: 0 at the lowest, 1 at the highest
 void main() {
-  vec3 world = u_instanced ? a_instance.xyz + a_position * a_instance.w : (u_model * vec4(a_position, 1.0)).xyz;
-  v_normal = u_instanced ? a_normal : u_normal_matrix * a_normal;
+  // Voxels: u_model is the map's turn (yaw_deg), so each cube lies as the planner's map has it.
+  vec3 world = u_instanced ? a_instance.xyz + mat3(u_model) * (a_position * a_instance.w) : (u_model * vec4(a_position, 1.0)).xyz;
+  v_normal = u_normal_matrix * a_normal;
   v_world = world;
   v_height = u_instanced ? clamp((a_instance.z - u_height_range.x) / max(u_height_range.y - u_height_range.x, 1e-3), 0.0, 1.0) : 0.0;
   gl_Position = u_view_proj * vec4(world, 1.0);
@@ -544,6 +547,11 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
     glUniform1i(r.uniform(r.lit, "u_by_height"), GL_TRUE);
     glUniform2fv(r.uniform(r.lit, "u_height_range"), 1, r.voxel_heights.data());
     glUniform4fv(r.uniform(r.lit, "u_rgba"), 1, kVoxel.data());
+    const double yaw_deg = r.course.octomap ? r.course.octomap->yaw_deg : 0.0;
+    const Eigen::Matrix4f turn = Eigen::Affine3d(Eigen::AngleAxisd(yaw_deg * planning::kDegToRad, Eigen::Vector3d::UnitZ())).matrix().cast<float>();
+    const Eigen::Matrix3f normal_turn = turn.topLeftCorner<3, 3>();  // a rotation is its own inverse transpose
+    glUniformMatrix4fv(r.uniform(r.lit, "u_model"), 1, GL_FALSE, turn.data());
+    glUniformMatrix3fv(r.uniform(r.lit, "u_normal_matrix"), 1, GL_FALSE, normal_turn.data());
     glBindVertexArray(r.voxel_vao);
     glDrawArraysInstanced(GL_TRIANGLES, 0, r.cube.count, r.voxel_count);
     glUniform1i(r.uniform(r.lit, "u_instanced"), GL_FALSE);
