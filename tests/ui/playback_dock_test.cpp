@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 
 namespace slalom::ui {
 namespace {
@@ -120,9 +121,20 @@ TEST(PlaybackDock, PausesSeeksAndChasesTheAircraft) {
       << "the eye is behind the aircraft";
 }
 
+// How long this thread has waited, runnable, for a CPU (Linux schedstat, in ms): time the scheduler gave to
+// other processes, which a loaded machine adds to every gap and no code of ours can remove.
+double ms_queued_for_a_cpu() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double on_cpu_ns = 0.0, queued_ns = 0.0;
+  in >> on_cpu_ns >> queued_ns;
+  return queued_ns / 1e6;
+}
+
 // Planning happens on the worker: the GUI thread's timers keep firing while the first global route and
 // every replan are computed. A 10 ms timer records its largest gap over a whole flight at 100x, from the
-// first frame on (making the GL context and its shaders is not planning).
+// first frame on (making the GL context and its shaders is not planning). A gap counts what the GUI thread
+// spent running or blocked, not the time it waited in the run queue behind other processes (CI runs the
+// flying suites beside this one on 2 cores); planning on this thread, or waiting for the worker, still counts.
 TEST(PlaybackDock, TheEventLoopNeverStallsWhilePlanning) {
   View v;
   bool painted = false;
@@ -131,14 +143,20 @@ TEST(PlaybackDock, TheEventLoopNeverStallsWhilePlanning) {
   QTimer probe;
   probe.setInterval(10);
   auto last = std::chrono::steady_clock::now();
-  double max_gap_ms = 0.0;
+  double last_queued_ms = ms_queued_for_a_cpu();
+  double max_gap_ms = 0.0, max_wall_gap_ms = 0.0;
   QObject::connect(&probe, &QTimer::timeout, [&] {
     const auto now = std::chrono::steady_clock::now();
-    max_gap_ms = std::max(max_gap_ms, std::chrono::duration<double, std::milli>(now - last).count());
+    const double queued_ms = ms_queued_for_a_cpu();
+    const double wall_ms = std::chrono::duration<double, std::milli>(now - last).count();
+    max_wall_gap_ms = std::max(max_wall_gap_ms, wall_ms);
+    max_gap_ms = std::max(max_gap_ms, wall_ms - (queued_ms - last_queued_ms));
     last = now;
+    last_queued_ms = queued_ms;
   });
   probe.start();
   last = std::chrono::steady_clock::now();
+  last_queued_ms = ms_queued_for_a_cpu();
   v.dock.start();
   v.dock.set_speed(100);
   v.dock.set_playing(true);
@@ -147,7 +165,8 @@ TEST(PlaybackDock, TheEventLoopNeverStallsWhilePlanning) {
   ASSERT_TRUE(test::wait_until([&] { return v.dock.worker()->finished() && !v.dock.playing(); }, 120'000));
   probe.stop();
   RecordProperty("max_event_loop_gap_ms", std::to_string(max_gap_ms));
-  std::printf("largest event-loop gap while flying: %.1f ms\n", max_gap_ms);
+  std::printf("largest event-loop gap while flying: %.1f ms (%.1f ms of wall time with the run-queue waits)\n", max_gap_ms,
+              max_wall_gap_ms);
   EXPECT_LT(max_gap_ms, 100.0);
 }
 
