@@ -19,6 +19,6 @@ xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/test --output-on-
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DSLALOM_WERROR=ON \
   -DSLALOM_BUILD_UI=OFF -DSLALOM_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
-heavy=CliStressCourses.*:CliGeneratedCourses.*:CliSteepLegF16.*:GlobalSearch.AStarMatchesDijkstraWithAShallowClimbLimit
-GTEST_FILTER="-$heavy" ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
-  UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build/asan --output-on-failure -j "$jobs"
+heavy='^(CliStressCourses|CliGeneratedCourses|CliSteepLegF16)\.|^GlobalSearch\.AStarMatchesDijkstraWithAShallowClimbLimit$'
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -E "$heavy"

@@ -16,14 +16,29 @@ function(slalom_library_tests lib)
   set(target slalom_${lib}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
-  # GoogleTest and Eigen cost about 2.5 s of CPU each in every test file: parsed once per executable. Not in
-  # the CLI tests: with it GCC 12 raises a false -Warray-bounds on their `std::string(SLALOM_CLI) + ...`.
-  if(NOT lib STREQUAL "app")
-    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense>)
+  # GoogleTest and Eigen cost about 2.5 s of CPU each in every test file: parsed once per executable.
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense>)
+  if(lib STREQUAL "app")
+    # The CLI tests' time is in the processes they start, not in their own code: -O1 compiles them in a
+    # third less CPU than -O2.
+    target_compile_options(${target} PRIVATE -O1)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # With a PCH, GCC 12 raises false -Warray-bounds and -Wstringop-overflow inside libstdc++'s inlined
+      # string concatenation (`std::string(SLALOM_CLI) + " " + args`): GCC PRs 105329, 105651.
+      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+    endif()
   endif()
   target_compile_definitions(${target} PRIVATE ${SLALOM_TEST_DEFINES} SLALOM_CLI="$<TARGET_FILE:slalom>")
   add_dependencies(${target} slalom)
-  add_test(NAME ${lib} COMMAND ${target} --gtest_color=no)
+  if(lib STREQUAL "ui")
+    # One process: two studio windows at once on one virtual display would take each other's focus.
+    add_test(NAME ${lib} COMMAND ${target} --gtest_color=no)
+    set_tests_properties(${lib} PROPERTIES COST 1000)  # the longest single test: started first, not last
+  else()
+    # One ctest test per GoogleTest test, so `ctest -j` spreads the long course-flying suites over the cores
+    # instead of waiting for one executable. Listed when ctest runs, in its environment (the sanitizers').
+    gtest_discover_tests(${target} EXTRA_ARGS --gtest_color=no DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 # OMPL is a reference in tests and benchmarks only, never linked by the product.
