@@ -61,6 +61,53 @@ TEST(RuntimeEmergency, PicksTheLoiterWithTheLargestClearance) {
   EXPECT_LT(plan.queries, 4000u);
 }
 
+// The smallest clearance from the predicted traffic along the part of a plan the runtime flies (to the
+// loiter and once round it), each point at the time the aircraft gets there at `speed`.
+double traffic_clearance(const runtime::LoiterPlan& plan, const TrafficPrediction& traffic, double speed) {
+  const double flown = plan.approach_length + 2 * std::numbers::pi * plan.radius;
+  double c = 1e9, arc = 0.0;
+  for (std::size_t i = 0; i < plan.path.size() && arc <= flown; ++i) {
+    if (i > 0) arc += (plan.path[i] - plan.path[i - 1]).norm();
+    c = std::min(c, traffic.clearance(plan.path[i], plan.from.time + arc / speed));
+  }
+  return c;
+}
+
+TEST(RuntimeEmergency, TheLoiterKeepsClearOfTrafficWhereItWillBe) {
+  test::ShapeWorld world;
+  world.boxes.push_back({{-50, -200, 0}, {200, -30, 200}});  // to the right: a left loiter is the best
+  const PointMassModel model(kLimits);
+  const EmergencyPlanner planner(model, 2.0, 80.0);
+  AircraftState from;
+  from.position = {0, 0, 100};
+  from.time = 50.0;
+  const runtime::LoiterPlan blind = planner.plan(from, world);
+  ASSERT_TRUE(blind.safe);
+  ASSERT_TRUE(blind.left);
+  // A 10 m sphere coming from the north at 2 m/s, sensed now, that reaches the blind loiter's northmost
+  // point when the aircraft does; nowhere near the aircraft now.
+  const double lap = 2 * std::numbers::pi * blind.radius;
+  const Eigen::Vector3d north = blind.centre + Eigen::Vector3d(0, blind.radius, 0);
+  const double t_north = from.time + (blind.approach_length + 0.5 * lap) / kLimits.speed;
+  TrafficTrack track;
+  track.id = 7;
+  track.shape = MovingShape::sphere(10.0);
+  track.velocity = {0, -2, 0};
+  track.position = north - track.velocity * (t_north - from.time);
+  track.sensed_at = from.time;
+  TrafficPrediction traffic(0.1);
+  traffic.observe(track);
+  ASSERT_GT(traffic.clearance(from.position, from.time), 80.0);
+  EXPECT_LT(traffic_clearance(blind, traffic, kLimits.speed), 0.0);  // it flies into the prediction
+
+  const runtime::LoiterPlan plan = planner.plan(from, world, &traffic);
+  EXPECT_TRUE(plan.safe);
+  EXPECT_GT(traffic_clearance(plan, traffic, kLimits.speed), 2.0 + 1.0);  // margin, and half the point spacing
+  EXPECT_GT(min_clearance(plan, world), 2.0 + 1.0);
+  EXPECT_LE(plan.clearance, std::min(traffic_clearance(plan, traffic, kLimits.speed), min_clearance(plan, world)) + 1.5);
+  EXPECT_LT(plan.queries, 4000u);
+}
+
 TEST(RuntimeEmergency, BoxedInHasNoSafeLoiter) {
   test::ShapeWorld world;
   world.min = {-30, -30, 0};

@@ -17,8 +17,15 @@ EmergencyPlanner::EmergencyPlanner(const AircraftModel& model, double margin, do
   assert(clearance_cap > margin);
 }
 
-LoiterPlan EmergencyPlanner::plan(const AircraftState& from, const SpaceQuery& known) const {
+LoiterPlan EmergencyPlanner::plan(const AircraftState& from, const SpaceQuery& known,
+                                  const TrafficPrediction* traffic) const {
   const AircraftLimits limits = model_->limits();
+  const bool moving = traffic != nullptr && !traffic->empty();
+  // Clearance of a point reached at time t: from the map, and from the predicted traffic then.
+  const auto clearance_at = [&](const Eigen::Vector3d& p, double t) {
+    const double c = known.clearance(p, cap_);
+    return moving ? std::min(c, traffic->clearance(p, t)) : c;
+  };
   LoiterPlan best;
   best.from = from;
   best.clearance = -1.0;
@@ -27,14 +34,16 @@ LoiterPlan EmergencyPlanner::plan(const AircraftState& from, const SpaceQuery& k
   const auto model = model_->clone();
   model->reset(from);
   std::vector<Eigen::Vector3d> level_off{from.position};
-  double level_min = cap_;
+  double level_min = clearance_at(from.position, from.time);
   for (int i = 0; i < 40 && (std::abs(model->state().pitch) > 1e-3 || std::abs(model->state().roll) > 1e-4); ++i) {
     model->advance({.roll = 0.0, .pitch = 0.0, .speed = limits.speed}, 0.5);
     level_off.push_back(model->state().position);
+    level_min = std::min(level_min, clearance_at(model->state().position, model->state().time));
   }
-  for (const auto& p : level_off) level_min = std::min(level_min, known.clearance(p, cap_));
+  level_min = std::min(level_min, cap_);
   best.queries = level_off.size();
   const Eigen::Vector3d p0 = model->state().position;
+  const double t0 = model->state().time;
   const double yaw0 = model->state().yaw;
   const Eigen::Vector3d ahead(std::cos(yaw0), std::sin(yaw0), 0.0), left(-std::sin(yaw0), std::cos(yaw0), 0.0);
   double level_length = 0.0;
@@ -57,8 +66,10 @@ LoiterPlan EmergencyPlanner::plan(const AircraftState& from, const SpaceQuery& k
           points.emplace_back(centre.x() + radius * std::cos(a), centre.y() + radius * std::sin(a), q.z());
         }
         double smallest = level_min;
-        for (const auto& p : points) {
-          smallest = std::min(smallest, known.clearance(p, cap_));
+        double arc = 0.0;  // flown at the cruise speed from p0
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          arc += (points[i] - (i == 0 ? p0 : points[i - 1])).norm();
+          smallest = std::min(smallest, clearance_at(points[i], t0 + arc / limits.speed));
           ++best.queries;
           if (smallest <= best.clearance) break;  // cannot beat the best any more
         }

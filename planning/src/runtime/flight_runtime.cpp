@@ -562,7 +562,7 @@ bool FlightRuntime::meet_traffic(const AircraftState& now) {
 
 void FlightRuntime::update_emergency() {
   const auto t0 = std::chrono::steady_clock::now();
-  f_.emergency_plan = emergency_planner_.plan(model_->state(), known());
+  f_.emergency_plan = emergency_planner_.plan(model_->state(), known(), &f_.traffic);
   result_.emergency_update_ms.push_back(elapsed_ms(t0));
   f_.last_emergency_update = model_->state().time;
 }

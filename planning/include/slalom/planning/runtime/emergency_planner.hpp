@@ -2,6 +2,7 @@
 
 #include "slalom/planning/aircraft_model.hpp"
 #include "slalom/planning/space_query.hpp"
+#include "slalom/planning/traffic_prediction.hpp"
 
 #include <Eigen/Core>
 
@@ -26,12 +27,14 @@ struct LoiterPlan {
 // Candidates: level off (the model flies it), run straight 0 to 4 Rh,min, then circle left or right at
 // 1.25 or 2 Rh,min. The plan is the candidate with the largest smallest clearance; a candidate is dropped
 // as soon as its running minimum falls below the best so far, so an update costs a bounded number of
-// clearance queries (a few thousand at most).
+// clearance queries (a few thousand at most). With `traffic`, a point's clearance is also its distance
+// from the moving obstacles as predicted at the time the aircraft would get there (at its speed along the
+// plan), up to the end of the first lap of the circle: the runtime flies to the loiter and once round.
 class EmergencyPlanner {
  public:
   EmergencyPlanner(const AircraftModel& model, double margin, double clearance_cap);
 
-  LoiterPlan plan(const AircraftState& from, const SpaceQuery& known) const;
+  LoiterPlan plan(const AircraftState& from, const SpaceQuery& known, const TrafficPrediction* traffic = nullptr) const;
 
  private:
   std::unique_ptr<AircraftModel> model_;
