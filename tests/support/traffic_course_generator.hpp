@@ -1,22 +1,24 @@
 #pragma once
 
-// Seeded "crossing traffic" courses (issue 17): moving spheres timed to cross a leg when the aircraft gets
-// there, from the side, head-on and overtaking. A random stream of its own (kStreamBase + seed).
+// Seeded "crossing traffic" courses (issue 17): moving spheres timed to cross the aircraft's path at the
+// moment it gets there, from the side, head-on and overtaking. A random stream of its own (kStreamBase + seed).
 //  - a gently bending chain of 3-4 gates heading east: legs 200-280 m, each leg's heading within 20
 //    degrees of east and of the leg before, heights 60-120 m changing at most 10 m a leg, each gate facing
-//    along its leg, so the flown path is close to the legs and the arrival time at a point of them is
-//    about its distance along them over the speed, plus 3.5 s and 7.2 s per gate before it (measured);
-//  - 1-3 moving spheres (radius 4-10 m) on distinct legs, at the leg's height, crossing it at 35-65 % of
-//    its length, +-2 s of the estimated arrival. Side: horizontal, perpendicular to the leg, 0.5-2 m/s;
-//    head-on: along the leg towards the aircraft, 0.5-2 m/s; overtaking: along the leg ahead of the
-//    aircraft, 0.5-1.2 m/s (slower than its 2 m/s, or it is never caught). Each shuttles (loop) between
-//    two points D either side of the crossing, D = speed x T / (2k + 1) so that a pass at the crossing
-//    falls at its time T (k even for the kinds along the leg, so that pass goes the right way), D at
-//    most 150 m across and at most the crossing's distance to the leg's ends less 2 radii along it;
+//    along its leg; every fifth course (seed % 5 == 4) flown by the F-16, as the stress courses;
+//  - the gates are flown first without traffic (scene::fly_course, deterministic): where and when that
+//    blind flight is at a point of a leg is where and when the traffic is sent;
+//  - 1-3 moving spheres (radius 4-10 m) on distinct legs, whose centre passes within half a radius of the
+//    blind flight's position at 35-65 % of its time on the leg. Side: horizontal, perpendicular to the
+//    flight there, 0.5-2 m/s; head-on: against the flight's direction there, 0.5-2 m/s; overtaking: along
+//    it, ahead of the aircraft, 0.5-1.2 m/s (slower than its 2 m/s, or it is never caught). Each shuttles
+//    (loop) between two points D either side of the crossing, D = speed x T / (2k + 1) so that a pass at
+//    the crossing falls at its time T (k even for the kinds along the flight, so that pass goes the right
+//    way), D at most 150 m across and at most the flight's distance to the leg's gates less 2 radii along it;
 //  - a fifth of them known from the start, the rest sensed within the default 60 m range.
 // No fixed obstacles: every contact would be with traffic.
 
 #include "slalom/scene/course.hpp"
+#include "slalom/scene/course_flight.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -26,6 +28,7 @@
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,6 +63,11 @@ class TrafficCourseGenerator {
       c.gates.push_back(g);
       previous = g.position;
     }
+    if (seed_ % 5 == 4) c.aircraft.model = "f16";
+    blind_ = scene::fly_course(c, {}).result;
+    if (blind_.status != planning::runtime::FlightStatus::ok)
+      throw std::runtime_error(c.name + ": the blind flight that times the traffic ended " +
+                               planning::runtime::to_string(blind_.status) + " (" + blind_.reason + ")");
     const int movers = 1 + static_cast<int>(uniform(0, 3));
     std::vector<std::size_t> legs(c.gates.size());
     for (std::size_t i = 0; i < legs.size(); ++i) legs[i] = i;
@@ -70,6 +78,8 @@ class TrafficCourseGenerator {
   }
 
   const std::vector<Kind>& kinds() const { return kinds_; }
+  // The flight of the course without its traffic that timed it.
+  const planning::runtime::RuntimeResult& blind_flight() const { return blind_; }
 
  private:
   static constexpr double kDeg = std::numbers::pi / 180;
@@ -78,27 +88,35 @@ class TrafficCourseGenerator {
     return lo + (hi - lo) * (static_cast<double>(rng_()) / 4294967296.0);
   }
 
+  // The blind flight's position at time t, between its samples.
+  Eigen::Vector3d blind_at(double t) const {
+    const auto& tr = blind_.trajectory;
+    std::size_t i = 1;
+    while (i + 1 < tr.size() && tr[i].t < t) ++i;
+    const double f = std::clamp((t - tr[i - 1].t) / (tr[i].t - tr[i - 1].t), 0.0, 1.0);
+    return tr[i - 1].position + (tr[i].position - tr[i - 1].position) * f;
+  }
+
   void add_mover(scene::Course& c, std::size_t leg) {
-    const Eigen::Vector3d from = leg == 0 ? c.start.position : c.gates[leg - 1].position;
-    const Eigen::Vector3d to = c.gates[leg].position;
-    double before = 0.0;  // path length before the leg
-    for (std::size_t i = 0; i < leg; ++i)
-      before += (c.gates[i].position - (i == 0 ? c.start.position : c.gates[i - 1].position)).norm();
-    const double length = (to - from).norm();
-    const double f = uniform(0.35, 0.65);
-    const Eigen::Vector3d cross = from + (to - from) * f;
-    // Flown without traffic, seeds 1-50 reach a crossing 3.5 s + 7.2 s per gate passed later than its
-    // distance along the legs over the speed (the gate approaches; sd 6-9 s).
-    const double arrival = (before + f * length) / c.aircraft.speed + 3.5 + 7.2 * static_cast<double>(leg) + uniform(-2, 2);
+    const double t_from = leg == 0 ? 0.0 : blind_.gates_passed[leg - 1].t;
+    const double t_to = blind_.gates_passed[leg].t;
+    const double arrival = t_from + uniform(0.35, 0.65) * (t_to - t_from);
+    const Eigen::Vector3d on_path = blind_at(arrival);
+    const Eigen::Vector3d heading = blind_at(arrival + 1.0) - blind_at(arrival - 1.0);
+    const Eigen::Vector3d along = heading.normalized();
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(along).normalized();
     const double radius = uniform(4, 10);
+    // Through the aircraft, up to half a radius off its centre: across, and up or down.
+    const double miss = uniform(0, 0.5) * radius, miss_angle = uniform(0, 2 * std::numbers::pi);
+    const Eigen::Vector3d cross = on_path + miss * (std::cos(miss_angle) * across + std::sin(miss_angle) * along.cross(across));
     auto kind = static_cast<Kind>(static_cast<int>(uniform(0, 3)));
-    const Eigen::Vector3d along = (to - from).normalized();
-    const double room = std::min(f, 1 - f) * length - 2 * radius;
+    const double speed_mps = c.aircraft.speed;
+    const double room = std::min(arrival - t_from, t_to - arrival) * speed_mps - 2 * radius;
     for (int attempt = 0; attempt < 2; ++attempt) {
       const bool on_leg = kind != Kind::side;
       const double speed = kind == Kind::overtaking ? uniform(0.5, 1.2) : uniform(0.5, 2.0);
       const double max_d = on_leg ? room : 150.0;
-      // The smallest k (even along the leg) that brings D within reach.
+      // The smallest k (even along the flight) that brings D within reach.
       int k = 0;
       while (speed * arrival / (2 * k + 1) > max_d) k += on_leg ? 2 : 1;
       const double d = speed * arrival / (2 * k + 1);
@@ -106,8 +124,7 @@ class TrafficCourseGenerator {
         kind = Kind::side;
         continue;
       }
-      Eigen::Vector3d dir = on_leg ? Eigen::Vector3d(kind == Kind::head_on ? -along : along)
-                                   : Eigen::Vector3d(Eigen::Vector3d::UnitZ().cross(along).normalized());
+      Eigen::Vector3d dir = on_leg ? Eigen::Vector3d(kind == Kind::head_on ? -along : along) : across;
       // A side pass at an odd k goes back the way it came: either way, it crosses.
       if (!on_leg && uniform(0, 1) < 0.5) dir = -dir;
       scene::Obstacle o;
@@ -123,6 +140,7 @@ class TrafficCourseGenerator {
   std::mt19937 rng_;
   std::uint32_t seed_;
   std::vector<Kind> kinds_;
+  planning::runtime::RuntimeResult blind_;
 };
 
 }  // namespace slalom::test
