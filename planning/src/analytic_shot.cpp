@@ -13,7 +13,8 @@ Pose pose_of(const AircraftState& s) { return {s.position, s.yaw, s.pitch}; }
 }  // namespace
 
 AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& from, const LocalGoal& goal,
-                               const SpaceQuery& space, double margin, const AnalyticShotSettings& settings) {
+                               const SpaceQuery& space, double margin, const AnalyticShotSettings& settings,
+                               const TrafficPrediction* traffic) {
   assert(settings.sample_step > 0 && settings.control_step > 0 && settings.check_every >= settings.control_step);
   const AircraftLimits limits = model.limits();
   AnalyticShot shot;
@@ -30,6 +31,14 @@ AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& 
   for (const Pose& p : shot.path.sample(settings.sample_step)) curve.push_back(p.position);
   for (std::size_t i = 1; i < curve.size(); ++i)
     if (!space.segment_free(curve[i - 1], curve[i], margin)) return shot;
+  const auto in_traffic = [&](const Eigen::Vector3d& p, double t) {
+    return traffic != nullptr && !traffic->empty() && traffic->clearance(p, t) <= margin;
+  };
+  double arc = 0.0;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    arc += (curve[i] - curve[i - 1]).norm();
+    if (in_traffic(curve[i], from.time + arc / limits.speed)) return shot;
+  }
   if (curve.front() == curve.back()) curve.back() += from.direction() * 1e-3;  // the follower needs a length
 
   const auto aircraft = model.clone();
@@ -47,7 +56,7 @@ AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& 
     shot.flown.push_back(s);
     const bool arrived = goal.contains(pose_of(s));
     if (step % check == 0 || arrived) {
-      if (!space.segment_free(shot.points.back(), s.position, margin)) return shot;
+      if (!space.segment_free(shot.points.back(), s.position, margin) || in_traffic(s.position, s.time)) return shot;
       shot.points.push_back(s.position);
     }
     if (arrived) {

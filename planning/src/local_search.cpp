@@ -45,6 +45,20 @@ bool LocalProblem::primitive_free(const PrimitivePlacement& place, const MotionP
 bool LocalProblem::clear_of_traffic(const PrimitivePlacement& place, const MotionPrimitive& m,
                                     const AircraftState& from) const {
   if (traffic_ == nullptr || traffic_->empty()) return true;
+  // Most primitives are nowhere near any track: every point lies within the primitive's length of its
+  // start (1 % for rounding), and over its duration a track's predicted centre moves along the segment
+  // between its predictions at the two ends, with an uncertainty no larger than at the end. Only a
+  // primitive that may come within the margin of one is checked point by point (about half of a local
+  // search's time went to those checks among traffic).
+  const double t_end = from.time + m.duration;
+  const bool near = std::any_of(traffic_->tracks().begin(), traffic_->tracks().end(), [&](const TrafficTrack& track) {
+    const Eigen::Vector3d a = track.predicted_at(from.time), ab = track.predicted_at(t_end) - a;
+    const double f = ab.squaredNorm() > 0.0 ? std::clamp((from.position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double gap = (from.position - (a + f * ab)).norm() - 1.01 * m.length - track.shape.bounding_radius() -
+                       traffic_->uncertainty(track, t_end);
+    return gap <= settings_.margin;
+  });
+  if (!near) return true;
   // The primitive flies at constant speed: a point's time follows its arc length along the chain.
   const Eigen::Vector3d end = place.point(m.end.position);
   double total = 0.0;
@@ -81,7 +95,7 @@ bool LocalProblem::shot_due(const State& s) const {
 
 const AnalyticShot* LocalProblem::try_shot(const AircraftState& from) const {
   ++shots_tried_;
-  AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin);
+  AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin, {}, traffic_);
   if (!shot.accepted()) return nullptr;
   if (traffic_ != nullptr && !traffic_->empty())
     for (const AircraftState& x : shot.flown)

@@ -7,6 +7,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 namespace slalom::planning::runtime {
@@ -15,6 +16,20 @@ namespace {
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall time (what the aircraft waits for) and this thread's CPU time since construction.
+struct CallClock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  double cpu = thread_cpu_ms();
+  double wall_ms() const { return elapsed_ms(wall); }
+  double cpu_ms() const { return thread_cpu_ms() - cpu; }
+};
 
 std::vector<double> arc_lengths(const std::vector<Eigen::Vector3d>& points) {
   std::vector<double> arc{0.0};
@@ -213,14 +228,14 @@ std::optional<double> FlightRuntime::next_gate_arc() const {
 }
 
 bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const CallClock clock;
   const std::span<const Gate> remaining(problem_.gates.data() + f_.next_gate, problem_.gates.size() - f_.next_gate);
   // The local plans' margin: with thin layers (a shallow mu_max) the lattice's own 1 m would put route
   // cells over a roof inside the blockage check's margin, and every detour would end on them again.
   GlobalRoute route = global_->plan(model_->state(), remaining, known(), plan_margin());
-  const double ms = elapsed_ms(t0);
+  const double ms = clock.wall_ms();
   const bool ok = route.found && route.points.size() >= 2 && route.gate_points.size() == remaining.size();
-  record_event(kind, ok, route.expanded, ms);
+  record_event(kind, ok, route.expanded, ms, clock.cpu_ms());
   result_.global_time_ms += ms;
   result_.global_expanded += route.expanded;
   result_.global_revisited += route.revisited;
@@ -251,10 +266,10 @@ bool FlightRuntime::replan_or_emergency(const std::string& reason) {
 
 bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, double resume_arc,
                                const Eigen::Vector3d& exit_direction, unsigned effort) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const CallClock clock;
   LocalPlan plan = local_->plan_in_traffic(model_->state(), goal, known(), plan_margin(), effort, f_.traffic);
-  const double ms = elapsed_ms(t0);
-  record_event(kind, plan.found, plan.expanded, ms);
+  const double ms = clock.wall_ms();
+  record_event(kind, plan.found, plan.expanded, ms, clock.cpu_ms());
   result_.local_time_ms += ms;
   result_.local_expanded += plan.expanded;
   if (kind == PlanEvent::Kind::local_detour) ++result_.replans;
@@ -418,10 +433,23 @@ bool FlightRuntime::plan_detour(const Blockage& blocked) {
   // one 10 m further), and keeping the route instead leaves it circling below the climb.
   const double end = f_.path_arc.back();
   const double margin = settings_.clearance_margin;
+  // Among traffic the subgoal must also be clear of the predicted obstacles while the aircraft may get
+  // there: from its distance along the path at the cruise speed to half as long again plus 5 s (a detour
+  // is longer). A subgoal that an obstacle moving along the path occupies then cost a search its whole
+  // budget (2500 expansions, 50-90 ms) before the next one, 40 m further, was found in a few dozen.
+  const double s0 = f_.follower->progress(), now = model_->state().time, speed = model_->limits().speed;
+  const auto clear_then = [&](double arc) {
+    if (f_.traffic.empty()) return true;
+    const Eigen::Vector3d p = f_.follower->point_at(arc);
+    const double eta = (arc - s0) / speed;
+    for (double t = eta; t <= 1.5 * eta + 5.0; t += 1.0)
+      if (f_.traffic.clearance(p, now + t) < 2 * margin) return false;
+    return true;
+  };
   double s = blocked.last;
   for (int attempt = 0; attempt < 2; ++attempt) {
     s += settings_.subgoal_beyond;
-    while (s < end && known().clearance(f_.follower->point_at(s), 2 * margin) < 2 * margin) s += 2.0;
+    while (s < end && (known().clearance(f_.follower->point_at(s), 2 * margin) < 2 * margin || !clear_then(s))) s += 2.0;
     const auto gate_arc = next_gate_arc();
     if (gate_arc && *gate_arc <= s) {
       const Gate& gate = next_gate_ref();
@@ -487,7 +515,7 @@ bool FlightRuntime::come_around() {
   // gate, aligned and on the axis as closely as the refinement's goal; from there straight through the
   // centre and Rh,min/2 beyond, a stretch that must be free too. The first candidate that gets there is
   // followed, with the old path beyond the gate.
-  const auto t0 = std::chrono::steady_clock::now();
+  const CallClock clock;
   const Gate& gate = next_gate_ref();
   const double rh = model_->limits().min_turn_radius;
   const AircraftState start = model_->state();
@@ -514,7 +542,7 @@ bool FlightRuntime::come_around() {
       const LocalGoal goal = gate_goal(gate, before);
       const Eigen::Vector3d beyond = gate.position + 0.5 * rh * gate.normal;
       if (!known().segment_free(goal.pose.position, beyond, plan_margin())) continue;
-      const AnalyticShot shot = fly_analytic_shot(*model_, from, goal, known(), plan_margin(), shot_settings);
+      const AnalyticShot shot = fly_analytic_shot(*model_, from, goal, known(), plan_margin(), shot_settings, &f_.traffic);
       flown += shot.flown.size();
       if (!shot.accepted() || !clear_of(f_.traffic, shot.flown, plan_margin())) continue;
       points.insert(points.end(), shot.points.begin() + 1, shot.points.end());
@@ -525,7 +553,7 @@ bool FlightRuntime::come_around() {
     }
     if (found) break;
   }
-  record_event(PlanEvent::Kind::come_around, found.has_value(), flown, elapsed_ms(t0));
+  record_event(PlanEvent::Kind::come_around, found.has_value(), flown, clock.wall_ms(), clock.cpu_ms());
   result_.local_time_ms += result_.events.back().time_ms;
   if (!found) {
     f_.gate.last_failure = "no come-around is clear of obstacles and reaches its axis";
@@ -570,7 +598,7 @@ void FlightRuntime::update_emergency() {
 void FlightRuntime::take_emergency(const std::string& reason) {
   result_.reason = reason;
   ++result_.emergencies;
-  record_event(PlanEvent::Kind::emergency, f_.emergency_plan.safe, 0, 0.0);
+  record_event(PlanEvent::Kind::emergency, f_.emergency_plan.safe, 0, 0.0, 0.0);
   result_.emergency = f_.emergency_plan;
   f_.mode = Mode::emergency;
   std::vector<int> tags(f_.emergency_plan.path.size(), -1);
@@ -581,8 +609,9 @@ void FlightRuntime::take_emergency(const std::string& reason) {
       model_->state().time + (f_.emergency_plan.approach_length + circle) / model_->limits().speed;
 }
 
-void FlightRuntime::record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms) {
-  result_.events.push_back({kind, model_->state().time, success, expanded, time_ms, f_.next_gate});
+void FlightRuntime::record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms,
+                                 double cpu_ms) {
+  result_.events.push_back({kind, model_->state().time, success, expanded, time_ms, f_.next_gate, cpu_ms});
 }
 
 void FlightRuntime::record_sample() {

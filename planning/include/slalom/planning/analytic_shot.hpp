@@ -5,6 +5,7 @@
 #include "slalom/planning/dubins_airplane.hpp"
 #include "slalom/planning/local_goal.hpp"
 #include "slalom/planning/space_query.hpp"
+#include "slalom/planning/traffic_prediction.hpp"
 
 #include <Eigen/Core>
 
@@ -53,9 +54,13 @@ struct AnalyticShot {
 
 // Flies the Dubins-airplane path from `from` to `goal.pose` (its pitch, clamped to +-mu_max, matched
 // where the climb limit allows: VerticalProfile::match_pitch) with a clone of `model` following it; accepted at the first
-// control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`.
+// control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`. With
+// `traffic`, the curve's points (at their arc over the speed) and the flight's checked points (at their
+// times) also keep `margin` from the predicted moving obstacles: a shot through traffic is rejected
+// before it is flown, or as soon as the flight meets it. (The caller checks every flown state.)
 // Deterministic: the same inputs give the same shot.
 AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& from, const LocalGoal& goal,
-                               const SpaceQuery& space, double margin, const AnalyticShotSettings& settings = {});
+                               const SpaceQuery& space, double margin, const AnalyticShotSettings& settings = {},
+                               const TrafficPrediction* traffic = nullptr);
 
 }  // namespace slalom::planning

@@ -77,6 +77,7 @@ struct PlanEvent {
   std::size_t expanded;  // search expansions (found or not); for a come-around, the control steps it simulated
   double time_ms;
   std::size_t gate;      // the next gate when it was made
+  double cpu_ms = 0.0;   // this thread's CPU time of it: what it costs on a machine shared with others
 };
 const char* to_string(PlanEvent::Kind kind);
 
@@ -218,7 +219,7 @@ class FlightRuntime {
   void update_emergency();
   // Records how close each moving obstacle is to the aircraft now; false when one touches it.
   bool meet_traffic(const AircraftState& now);
-  void record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms);
+  void record_event(PlanEvent::Kind kind, bool success, std::size_t expanded, double time_ms, double cpu_ms);
   void record_sample();
   void finish(FlightStatus status, std::string reason = {});
   std::optional<double> next_gate_arc() const;
