@@ -23,6 +23,7 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include <unistd.h>
 
 namespace {
 
@@ -38,9 +39,10 @@ constexpr std::uint32_t kCourses = 3;
 constexpr std::uint32_t kCourses = 15;
 #endif
 
-fs::path traffic_dir(std::uint32_t seed) {
-  return fs::temp_directory_path() / "slalom-traffic-courses" / ("seed" + std::to_string(seed));
-}
+// Per process: other worktrees on the same machine run this suite too, from other generators.
+fs::path traffic_root() { return fs::temp_directory_path() / ("slalom-traffic-courses-" + std::to_string(getpid())); }
+
+fs::path traffic_dir(std::uint32_t seed) { return traffic_root() / ("seed" + std::to_string(seed)); }
 
 struct GeneratedTraffic {
   slalom::scene::Course course;
@@ -186,6 +188,7 @@ TEST(CliTrafficCourses, CrossingTrafficCoursesAreFlownWithoutContact) {
             << " courses; closest approach " << closest << " m\n";
   // >= 98 % without contact (issue 17), every flight otherwise valid.
   EXPECT_GE(static_cast<double>(clean), std::ceil(0.98 * static_cast<double>(courses.size())));
+  if (!HasFailure()) fs::remove_all(traffic_root());  // kept to look at when it failed
 }
 
 }  // namespace
