@@ -110,8 +110,8 @@ class TrafficCourseGenerator {
     const double miss = uniform(0, 0.5) * radius, miss_angle = uniform(0, 2 * std::numbers::pi);
     const Eigen::Vector3d cross = on_path + miss * (std::cos(miss_angle) * across + std::sin(miss_angle) * along.cross(across));
     auto kind = static_cast<Kind>(static_cast<int>(uniform(0, 3)));
-    const double speed_mps = c.aircraft.speed;
-    const double room = std::min(arrival - t_from, t_to - arrival) * speed_mps - 2 * radius;
+    // What the blind flight flies between the crossing and the leg's gates, less two radii.
+    const double room = std::min(arrival - t_from, t_to - arrival) * c.aircraft.speed - 2 * radius;
     for (int attempt = 0; attempt < 2; ++attempt) {
       const bool on_leg = kind != Kind::side;
       const double speed = kind == Kind::overtaking ? uniform(0.5, 1.2) : uniform(0.5, 2.0);
