@@ -111,6 +111,9 @@ ItemValue translated(ItemValue value, const Eigen::Vector3d& delta) {
                  [&](StartPose& s) { s.position += delta; },
                  [&](Gate& g) { g.position += delta; },
                  [&](Obstacle& o) {
+                   // A moving obstacle takes its path along: the waypoints are where its centre goes.
+                   if (o.motion)
+                     for (Eigen::Vector3d& w : o.motion->waypoints) w += delta;
                    std::visit(Overloaded{
                                   [&](BoxShape& b) {
                                     b.min += delta;

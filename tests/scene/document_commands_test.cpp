@@ -72,6 +72,24 @@ TEST(CourseDocument, AddGateGetsAFreshIdAndDuplicateSitsAfterTheOriginal) {
   EXPECT_EQ(doc.undo_name(), "Duplicate");
 }
 
+// A moving obstacle moved (dragged, duplicated) keeps its path's shape: start and waypoints shift together.
+TEST(CourseDocument, MovingAnObstacleWithAMotionMovesItsWaypoints) {
+  Course c = two_gate_course();
+  c.obstacles[1].motion = ObstacleMotion{{{420, 300, 70}, {300, 300, 100}}, 1.5, true};
+  CourseDocument doc(c);
+  const ItemRef sphere{ItemRef::Kind::obstacle, 1};
+  doc.execute(move_item(doc.course(), sphere, {10, -5, 2}));
+  const Obstacle& moved = doc.course().obstacles[1];
+  EXPECT_EQ(std::get<SphereShape>(moved.shape).center, Eigen::Vector3d(430, 145, 72));
+  ASSERT_TRUE(moved.motion);
+  EXPECT_EQ(moved.motion->waypoints[0], Eigen::Vector3d(430, 295, 72));
+  EXPECT_EQ(moved.motion->waypoints[1], Eigen::Vector3d(310, 295, 102));
+  EXPECT_EQ(moved.motion->speed, 1.5);
+  EXPECT_TRUE(moved.motion->loop);
+  doc.undo();
+  EXPECT_EQ(doc.course(), c);
+}
+
 TEST(CourseDocument, ReorderMovesOneGateAndShiftsTheOthers) {
   Course c = two_gate_course();
   c.gates.push_back({"G3", {1, 1, 1}, 0, 0, 8});

@@ -21,7 +21,7 @@ bool item_exists(const Course& course, ItemRef item);
 ItemValue item_value(const Course& course, ItemRef item);  // item must exist
 // The point a tool drags and the property panel shows first: gate or sphere centre, box min corner ...
 Eigen::Vector3d item_anchor(const ItemValue& value);
-ItemValue translated(ItemValue value, const Eigen::Vector3d& delta);
+ItemValue translated(ItemValue value, const Eigen::Vector3d& delta);  // a moving obstacle's waypoints too
 std::string item_label(const Course& course, ItemRef item);  // "gate G1", "box 2" (1-based), "start"
 
 // Everything of a course that is not an item: what the course settings dialog edits.
