@@ -108,6 +108,23 @@ int Builder::add_node(const Node& node, std::optional<int> parent) {
   return index;
 }
 
+void Builder::add_animation(std::string_view name, std::span<const TranslationTrack> tracks) {
+  nlohmann::json channels = nlohmann::json::array(), samplers = nlohmann::json::array();
+  for (const TranslationTrack& track : tracks) {
+    assert(track.node >= 0 && !track.times.empty() && track.times.size() == track.translations.size());
+    assert(std::is_sorted(track.times.begin(), track.times.end()) &&
+           std::adjacent_find(track.times.begin(), track.times.end()) == track.times.end());
+    static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+    // Animation data is no vertex or index data: its views have no target.
+    const int input = add_floats(track.times, 1, Target::none);
+    const int output = add_floats(std::span(track.translations.data()->data(), 3 * track.translations.size()), 3, Target::none);
+    channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", track.node}, {"path", "translation"}}}});
+    samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+  }
+  if (channels.empty()) return;
+  animations_.push_back({{"name", name}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}});
+}
+
 nlohmann::json Builder::document(std::optional<std::string_view> buffer_uri) const {
   nlohmann::json doc{{"asset", {{"version", "2.0"}, {"generator", "Slalom Studio"}}},
                      {"scene", 0},
@@ -115,6 +132,7 @@ nlohmann::json Builder::document(std::optional<std::string_view> buffer_uri) con
                      {"nodes", nodes_}};
   if (!meshes_.empty()) doc["meshes"] = meshes_;
   if (!materials_.empty()) doc["materials"] = materials_;
+  if (!animations_.empty()) doc["animations"] = animations_;
   if (!accessors_.empty()) doc["accessors"] = accessors_;
   if (!buffer_views_.empty()) {
     doc["bufferViews"] = buffer_views_;

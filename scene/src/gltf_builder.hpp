@@ -55,6 +55,15 @@ class Builder {
   };
   int add_node(const Node& node, std::optional<int> parent = std::nullopt);
 
+  // One animation of node translations: per track, keyframe times in seconds (increasing) and the
+  // node's translation at each, interpolated LINEAR between them.
+  struct TranslationTrack {
+    int node = -1;
+    std::vector<float> times;
+    std::vector<Eigen::Vector3f> translations;
+  };
+  void add_animation(std::string_view name, std::span<const TranslationTrack> tracks);
+
   // The whole asset as one binary glTF file.
   std::string glb() const;
   // The JSON of a .gltf whose buffer is the file at `buffer_uri` (a relative URI, percent-encoded),
@@ -71,6 +80,7 @@ class Builder {
   nlohmann::json materials_ = nlohmann::json::array();
   nlohmann::json meshes_ = nlohmann::json::array();
   nlohmann::json nodes_ = nlohmann::json::array();
+  nlohmann::json animations_ = nlohmann::json::array();
   std::vector<int> roots_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "gltf_builder.hpp"
 
+#include "slalom/scene/course_flight.hpp"
 #include "slalom/scene/mission_export.hpp"
 #include "slalom/scene/safe_file.hpp"
 
@@ -171,10 +172,57 @@ Eigen::Quaterniond gate_rotation(const Gate& g) {
                             Eigen::AngleAxisd(-g.pitch_deg * planning::kDegToRad, Vector3d::UnitY()));
 }
 
+// The times at which a moving obstacle's node is keyed over the flight, [0, end_s]: 0, each time it
+// reaches a waypoint (looping: its start too, lap after lap) before end_s, and end_s. Between two of
+// them it moves straight at constant speed, which is what LINEAR interpolation draws, so the keys are
+// exact. A motion with more corners than kMaxKeys over the flight (a small fast loop) is keyed at that
+// many evenly spaced times instead.
+std::vector<double> motion_key_times(const ObstacleMotion& motion, const Vector3d& start, double end_s) {
+  constexpr std::size_t kMaxKeys = 20'000;
+  std::vector<double> corners{0.0};  // the time of each waypoint (and the start again) on one lap
+  Vector3d from = start;
+  for (const Vector3d& w : motion.waypoints) corners.push_back(corners.back() + (w - from).norm() / motion.speed), from = w;
+  if (motion.loop) corners.push_back(corners.back() + (start - from).norm() / motion.speed);
+  const double lap = corners.back();
+  std::vector<double> keys;
+  if (motion.loop && lap > 0.0 && end_s / lap * static_cast<double>(corners.size() - 1) > kMaxKeys) {
+    for (std::size_t k = 0; k < kMaxKeys; ++k) keys.push_back(end_s * static_cast<double>(k) / (kMaxKeys - 1));
+    return keys;
+  }
+  const double laps = motion.loop && lap > 0.0 ? std::ceil(end_s / lap) : 1.0;
+  for (double n = 0; n < laps; ++n)
+    for (std::size_t i = n == 0 ? 0 : 1; i < corners.size(); ++i)
+      if (const double t = n * lap + corners[i]; t < end_s) keys.push_back(t);
+  keys.push_back(end_s);
+  return keys;
+}
+
+// The moving obstacles' nodes (their index in `nodes`, by obstacle) animated over the flight: each
+// node's translation follows its motion, as the planner's ObstacleMotion places it at each key time.
+void add_motion_animation(gltf::Builder& b, const Course& course, const std::map<std::size_t, int>& nodes, double end_s) {
+  if (!(end_s > 0.0)) return;
+  std::vector<gltf::Builder::TranslationTrack> tracks;
+  for (const planning::MovingObstacle& m : moving_obstacles(course)) {
+    const Obstacle& o = course.obstacles[m.id];
+    const Vector3d reference = std::holds_alternative<BoxShape>(o.shape) ? std::get<BoxShape>(o.shape).min
+                                                                         : std::get<SphereShape>(o.shape).center;
+    gltf::Builder::TranslationTrack track;
+    track.node = nodes.at(m.id);
+    for (const double t : motion_key_times(*o.motion, m.motion.start(), end_s)) {
+      const auto key = static_cast<float>(t);
+      if (!track.times.empty() && key <= track.times.back()) continue;  // corners closer than a float tells apart
+      track.times.push_back(key);
+      track.translations.push_back((reference + m.motion.position_at(t) - m.motion.start()).cast<float>());
+    }
+    tracks.push_back(std::move(track));
+  }
+  b.add_animation("moving obstacles", tracks);
+}
+
 // The asset: a root node that turns ENU (x east, y north, z up) into glTF's y up, (x, y, z) ->
 // (x, z, -y); under it the ground, a node per obstacle and per gate (named by its id), the start and
 // the flown path. Boxes and spheres are one unit cube and one unit sphere that the nodes scale; gates of
-// one radius share their hoop.
+// one radius share their hoop. Moving obstacles are animated over the flight.
 gltf::Builder course_asset(const Course& course, std::span<const planning::AircraftState> flown) {
   gltf::Builder b;
   // Materials and meshes are made the first time a node needs them: the validator reports unused ones.
@@ -212,6 +260,7 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
              root);
 
   const auto group = [&](const char* name) { return b.add_node({.name = name, .mesh = std::nullopt}, root); };
+  std::map<std::size_t, int> obstacle_nodes;
   if (!course.obstacles.empty()) {
     const int obstacles = group("obstacles");
     for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
@@ -219,13 +268,13 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
       const int material = o.known ? known() : unknown();
       const std::string name = "obstacles[" + std::to_string(i) + "]";
       if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
-        b.add_node({.name = name, .mesh = shape_mesh(false, material, o.known ? "known box" : "unknown box"),
-                    .translation = box->min, .scale = box->max - box->min},
-                   obstacles);
+        obstacle_nodes[i] = b.add_node({.name = name, .mesh = shape_mesh(false, material, o.known ? "known box" : "unknown box"),
+                                        .translation = box->min, .scale = box->max - box->min},
+                                       obstacles);
       } else if (const auto* s = std::get_if<SphereShape>(&o.shape)) {
-        b.add_node({.name = name, .mesh = shape_mesh(true, material, o.known ? "known sphere" : "unknown sphere"),
-                    .translation = s->center, .scale = Vector3d::Constant(s->radius)},
-                   obstacles);
+        obstacle_nodes[i] = b.add_node({.name = name, .mesh = shape_mesh(true, material, o.known ? "known sphere" : "unknown sphere"),
+                                        .translation = s->center, .scale = Vector3d::Constant(s->radius)},
+                                       obstacles);
       }  // meshes and maps are the user's own files: not copied into the export
     }
   }
@@ -253,6 +302,7 @@ gltf::Builder course_asset(const Course& course, std::span<const planning::Aircr
     const Geometry g = add_geometry(b, path_tube(points, 0.5));
     b.add_node({.name = "flown path", .mesh = b.add_mesh("flown path", {g.positions, g.normals, g.indices, path()})}, root);
   }
+  add_motion_animation(b, course, obstacle_nodes, flown.empty() ? 0.0 : flown.back().time);
   return b;
 }
 

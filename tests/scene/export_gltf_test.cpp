@@ -5,11 +5,16 @@
 
 #include "slalom/scene/mission_export.hpp"
 
+#include "slalom/planning/moving_obstacle.hpp"
+
+#include "../support/run_command.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +74,14 @@ struct Glb {
       std::memcpy(f, p + 12 * i, 12);
       out.emplace_back(f[0], f[1], f[2]);
     }
+    return out;
+  }
+  std::vector<float> scalars(int accessor) const {
+    const json& a = doc["accessors"][accessor];
+    EXPECT_EQ(a["componentType"], 5126);
+    EXPECT_EQ(a["type"], "SCALAR");
+    std::vector<float> out(a["count"].get<std::size_t>());
+    std::memcpy(out.data(), bytes(a), 4 * out.size());
     return out;
   }
   std::vector<std::uint32_t> indices(int accessor) const {
@@ -282,6 +295,74 @@ TEST_F(GltfExport, NamesAreKeptAndOnlyUsedMaterialsWritten) {
   EXPECT_EQ(used.size(), glb.doc["materials"].size());
   for (const json& m : glb.doc["materials"]) EXPECT_NE(m["name"], "unknown obstacle");
 }
+
+// A looping sphere that goes round several times during the flight and a box that stops before it
+// ends: each node's translation is keyed from 0 to the flight's end, every key where the planner's own
+// motion model puts the obstacle at that time, and LINEAR interpolation between the keys stays on the
+// motion (the keys are its corners) at every time of the flight.
+TEST_F(GltfExport, MovingObstaclesAreAnimatedAsTheirMotionOverTheFlight) {
+  Course c = course_;
+  c.obstacles[1].motion = ObstacleMotion{{{300, 180, 60}, {330, 160, 70}}, 2.5, true};  // a lap of about 30 s
+  c.obstacles[2].motion = ObstacleMotion{{{-70, 50, 10}}, 1.0, false};                   // stops after 47.5 s
+  export_mission(c, flight_, ExportFormat::gltf, dir_ / "moving.glb");
+  const Glb glb(read_bytes(dir_ / "moving.glb"));
+  const double end = flight_.back().time;
+  ASSERT_GT(end, 100.0);
+  ASSERT_EQ(glb.doc["animations"].size(), 1u);
+  const json& animation = glb.doc["animations"][0];
+  ASSERT_EQ(animation["channels"].size(), 2u) << "one per moving obstacle; the fixed box has none";
+  std::set<std::string> animated;
+  for (const json& channel : animation["channels"]) {
+    const json& node = glb.doc["nodes"][channel["target"]["node"].get<int>()];
+    const std::string name = node["name"];
+    SCOPED_TRACE(name);
+    animated.insert(name);
+    EXPECT_EQ(channel["target"]["path"], "translation");
+    const std::size_t index = std::stoul(name.substr(name.find('[') + 1));
+    const Obstacle& o = c.obstacles.at(index);
+    ASSERT_TRUE(o.motion);
+    // The model independently of the export: from the file's centre through the waypoints.
+    const auto* sphere = std::get_if<SphereShape>(&o.shape);
+    const auto* box = std::get_if<BoxShape>(&o.shape);
+    const Vector3d centre = sphere ? sphere->center : Vector3d((box->min + box->max) / 2);
+    const Vector3d reference = sphere ? sphere->center : box->min;  // what the node's translation places
+    const planning::ObstacleMotion model(centre, o.motion->waypoints, o.motion->speed, o.motion->loop);
+    const auto translation_at = [&](double t) { return Vector3d(reference + model.position_at(t) - centre); };
+
+    const json& sampler = animation["samplers"][channel["sampler"].get<int>()];
+    EXPECT_EQ(sampler["interpolation"], "LINEAR");
+    const std::vector<float> times = glb.scalars(sampler["input"]);
+    const std::vector<Vector3d> keys = glb.vec3s(sampler["output"]);
+    ASSERT_EQ(times.size(), keys.size());
+    ASSERT_GE(times.size(), 3u);
+    EXPECT_EQ(times.front(), 0.0f);
+    EXPECT_NEAR(times.back(), end, 1e-3);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      if (k > 0) {
+        EXPECT_LT(times[k - 1], times[k]);
+      }
+      EXPECT_LT((keys[k] - translation_at(times[k])).norm(), 1e-3) << "key " << k << " at " << times[k] << " s";
+    }
+    for (double t = 0.0; t <= end; t += end / 997) {
+      const std::size_t k = std::min<std::size_t>(
+          static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), static_cast<float>(t)) - times.begin()),
+          times.size() - 1);
+      const double s = std::clamp((t - times[k - 1]) / (times[k] - times[k - 1]), 0.0, 1.0);
+      const Vector3d drawn = keys[k - 1] + s * (keys[k] - keys[k - 1]);
+      EXPECT_LT((drawn - translation_at(t)).norm(), 1e-2) << "at " << t << " s";
+    }
+  }
+  EXPECT_EQ(animated, (std::set<std::string>{"obstacles[1]", "obstacles[2]"}));
+
+  if (std::system("command -v node >/dev/null 2>&1") != 0) GTEST_SKIP() << "node is not installed";
+  const auto r = test::run_command("node " + std::string(SLALOM_SOURCE_DIR) + "/tests/tools/node/validate-gltf.mjs " +
+                                   (dir_ / "moving.glb").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("errors 0, warnings 0"), std::string::npos) << r.output;
+}
+
+// Without a moving obstacle the asset has no animation, as before.
+TEST_F(GltfExport, AFixedCourseHasNoAnimation) { EXPECT_FALSE(glb_->doc.contains("animations")); }
 
 TEST_F(GltfExport, AGltfNamedLikeItsBufferIsRefused) {
   EXPECT_THROW(export_mission(course_, flight_, ExportFormat::gltf, dir_ / "c.bin"), MissionExportError);
