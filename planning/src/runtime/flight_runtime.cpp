@@ -101,6 +101,13 @@ void FlightRuntime::reset(const RuntimeProblem& problem) {
   handle_blockage();
 }
 
+void FlightRuntime::add_traffic(const MovingObstacle& obstacle) {
+  assert(std::none_of(problem_.traffic.begin(), problem_.traffic.end(),
+                      [&](const MovingObstacle& o) { return o.id == obstacle.id; }));
+  problem_.traffic.push_back(obstacle);
+  result_.traffic.push_back({.obstacle = obstacle.id});
+}
+
 FlightStatus FlightRuntime::run() {
   while (step() == FlightStatus::running) {
   }

@@ -1,10 +1,15 @@
 #include "slalom/ui/editor/property_panel.hpp"
 
+#include "slalom/ui/editor/tools.hpp"
+#include "slalom/ui/render/motion_marks.hpp"
+
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include <memory>
@@ -28,6 +33,18 @@ template <class Shape>
 const Shape& shape(const ItemValue& v) {
   return std::get<Shape>(obstacle(v).shape);
 }
+scene::ObstacleMotion& motion(ItemValue& v) { return *obstacle(v).motion; }
+const scene::ObstacleMotion& motion(const ItemValue& v) { return *obstacle(v).motion; }
+
+// A waypoint `distance` metres on from `from` along x (back along x where the world ends first), inside
+// the world: where a new motion or an added waypoint goes, for the user to drag or type from there.
+Eigen::Vector3d next_waypoint(const scene::WorldBounds& world, const Eigen::Vector3d& from, double distance) {
+  const Eigen::Vector3d ahead = from + Eigen::Vector3d(distance, 0, 0);
+  return inside_world(world, world.contains(ahead) ? ahead : Eigen::Vector3d(from - Eigen::Vector3d(distance, 0, 0)), 0.0);
+}
+
+constexpr double kNewWaypointM = 50.0;
+constexpr double kNewMotionSpeedMps = 1.5;
 
 }  // namespace
 
@@ -120,12 +137,73 @@ void PropertyPanel::rebuild() {
                                                                                : "mesh";
     add_flag(kind + ".known", tr("Known at take-off"), [](const ItemValue& v) { return obstacle(v).known; },
              [](ItemValue& v, bool b) { obstacle(v).known = b; });
+    if (kind != "mesh") add_motion(kind);
   }
+  shown_signature_ = layout_signature();
   reload();
 }
 
+int PropertyPanel::layout_signature() const {
+  if (!shown_ || !scene::item_exists(document_.course(), *shown_)) return -1;
+  const auto value = scene::item_value(document_.course(), *shown_);
+  const auto* o = std::get_if<scene::Obstacle>(&value);
+  return o == nullptr || !o->motion ? 0 : 1 + static_cast<int>(o->motion->waypoints.size());
+}
+
+// The motion of a box or sphere: "Moves" gives it one (a waypoint 50 m on) or takes it away; speed,
+// loop and the waypoints follow, each edit one undoable step like any other field.
+void PropertyPanel::add_motion(const QString& kind) {
+  const scene::WorldBounds world = document_.course().world;
+  add_flag(kind + ".moving", tr("Moves"), [](const ItemValue& v) { return obstacle(v).motion.has_value(); },
+           [world](ItemValue& v, bool on) {
+             if (on == obstacle(v).motion.has_value()) return;
+             if (!on) {
+               obstacle(v).motion.reset();
+               return;
+             }
+             obstacle(v).motion = scene::ObstacleMotion{
+                 {next_waypoint(world, obstacle_centre(obstacle(v)), kNewWaypointM)}, kNewMotionSpeedMps, false};
+           });
+  const auto value = scene::item_value(document_.course(), *shown_);
+  const auto& o = std::get<scene::Obstacle>(value);
+  if (!o.motion) return;
+  QDoubleSpinBox* speed = add_number(kind + ".motion.speed", tr("Speed (m/s)"), [](const ItemValue& v) { return motion(v).speed; },
+                                     [](ItemValue& v, double x) { motion(v).speed = x; });
+  speed->setRange(0.01, 1000.0);  // course-format.md: speed > 0
+  add_flag(kind + ".motion.loop", tr("Loop"), [](const ItemValue& v) { return motion(v).loop; },
+           [](ItemValue& v, bool b) { motion(v).loop = b; });
+  for (std::size_t k = 0; k < o.motion->waypoints.size(); ++k) {
+    add_vector(QStringLiteral("%1.motion.waypoints[%2]").arg(kind).arg(k), tr("Waypoint %1").arg(k + 1),
+               [k](const ItemValue& v) { return motion(v).waypoints.at(k); },
+               [k](ItemValue& v, const Eigen::Vector3d& p) { motion(v).waypoints.at(k) = p; });
+  }
+  auto* buttons = new QWidget;
+  auto* row = new QHBoxLayout(buttons);
+  row->setContentsMargins(0, 0, 0, 0);
+  auto* add = new QPushButton(tr("Add Waypoint"));
+  add->setObjectName(kind + ".motion.add_waypoint");
+  auto* remove = new QPushButton(tr("Remove Last"));
+  remove->setObjectName(kind + ".motion.remove_waypoint");
+  remove->setEnabled(o.motion->waypoints.size() > 1);  // a motion needs at least one waypoint
+  row->addWidget(add);
+  row->addWidget(remove);
+  connect(add, &QPushButton::clicked, this, [this, world] {
+    commit(tr("Add waypoint"), [&](ItemValue& v) {
+      auto& w = motion(v).waypoints;
+      w.push_back(next_waypoint(world, w.back(), kNewWaypointM));
+    });
+  });
+  connect(remove, &QPushButton::clicked, this, [this] {
+    commit(tr("Remove waypoint"), [](ItemValue& v) {
+      if (motion(v).waypoints.size() > 1) motion(v).waypoints.pop_back();
+    });
+  });
+  form_->addRow(QString(), buttons);
+}
+
 void PropertyPanel::reload() {
-  if (shown_ != document_.selection() || !scene::item_exists(document_.course(), *shown_)) {
+  if (shown_ != document_.selection() || !scene::item_exists(document_.course(), *shown_) ||
+      layout_signature() != shown_signature_) {
     rebuild();
     return;
   }
@@ -134,16 +212,16 @@ void PropertyPanel::reload() {
   loading_ = false;
 }
 
-void PropertyPanel::commit(const QString& what, const std::function<void(scene::ItemValue&)>& edit) {
+void PropertyPanel::commit(const QString& step, const std::function<void(scene::ItemValue&)>& edit) {
   if (loading_ || !shown_) return;
   auto value = scene::item_value(document_.course(), *shown_);
   const auto before = value;
   edit(value);
   if (value == before) return;
-  document_.execute(std::make_unique<scene::ReplaceItem>(tr("Set %1").arg(what).toStdString(), *shown_, value));
+  document_.execute(std::make_unique<scene::ReplaceItem>(step.toStdString(), *shown_, value));
 }
 
-void PropertyPanel::add_number(const QString& name, const QString& label,
+QDoubleSpinBox* PropertyPanel::add_number(const QString& name, const QString& label,
                                std::function<double(const scene::ItemValue&)> get,
                                std::function<void(scene::ItemValue&, double)> set) {
   auto* box = new QDoubleSpinBox;
@@ -159,13 +237,14 @@ void PropertyPanel::add_number(const QString& name, const QString& label,
   connect(box, &QDoubleSpinBox::editingFinished, this, [this, box, dirty, label, set] {
     if (!*dirty) return;
     *dirty = false;
-    commit(label, [&](scene::ItemValue& v) { set(v, box->value()); });
+    commit(tr("Set %1").arg(label), [&](scene::ItemValue& v) { set(v, box->value()); });
   });
   fields_.push_back({box, [this, box, dirty, get] {
                        *dirty = false;
                        box->setValue(get(scene::item_value(document_.course(), *shown_)));
                      }});
   form_->addRow(label, box);
+  return box;
 }
 
 void PropertyPanel::add_vector(const QString& name, const QString& label,
@@ -189,7 +268,7 @@ void PropertyPanel::add_text(const QString& name, const QString& label,
   auto* edit = new QLineEdit;
   edit->setObjectName(name);
   connect(edit, &QLineEdit::editingFinished, this, [this, edit, label, set] {
-    commit(label, [&](scene::ItemValue& v) { set(v, edit->text().toStdString()); });
+    commit(tr("Set %1").arg(label), [&](scene::ItemValue& v) { set(v, edit->text().toStdString()); });
   });
   fields_.push_back(
       {edit, [this, edit, get] { edit->setText(QString::fromStdString(get(scene::item_value(document_.course(), *shown_)))); }});
@@ -202,7 +281,7 @@ void PropertyPanel::add_flag(const QString& name, const QString& label,
   auto* check = new QCheckBox;
   check->setObjectName(name);
   connect(check, &QCheckBox::toggled, this, [this, label, set](bool on) {
-    commit(label, [&](scene::ItemValue& v) { set(v, on); });
+    commit(tr("Set %1").arg(label), [&](scene::ItemValue& v) { set(v, on); });
   });
   fields_.push_back({check, [this, check, get] { check->setChecked(get(scene::item_value(document_.course(), *shown_))); }});
   form_->addRow(label, check);

@@ -1,5 +1,7 @@
 #include "slalom/ui/editor/tools.hpp"
 
+#include "slalom/ui/render/motion_marks.hpp"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 
@@ -86,35 +88,54 @@ std::vector<Polyline> outline_of(const scene::ItemValue& value, const Eigen::Vec
   return lines;
 }
 
+Eigen::Vector3d SelectMoveTool::Drag::anchor() const {
+  if (waypoint) return std::get<scene::Obstacle>(start).motion->waypoints[*waypoint];
+  return scene::item_anchor(start);
+}
+
 std::optional<Eigen::Vector3d> SelectMoveTool::on_drag_plane(const Viewport& view, const QPointF& pos,
                                                             const Drag& drag) const {
-  const Eigen::Vector3d anchor = scene::item_anchor(drag.start);
+  const Eigen::Vector3d anchor = drag.anchor();
   if (drag.mode == Mode::height) return meet_plane(view.pick_ray(pos), anchor, drag.plane_normal);
   return view.pick_on_plane(pos, anchor.z());
+}
+
+std::optional<std::size_t> SelectMoveTool::handle_at(const Viewport& view, const QPointF& pos) const {
+  const std::vector<Eigen::Vector3d> handles = waypoint_handles(document_.course(), document_.selection());
+  std::optional<std::size_t> best;
+  double best_px = kHandlePx;
+  for (std::size_t k = 0; k < handles.size(); ++k) {
+    const auto at = view.project(handles[k]);
+    if (!at) continue;
+    const double px = std::hypot(at->x() - pos.x(), at->y() - pos.y());
+    if (px <= best_px) best_px = px, best = k;
+  }
+  return best;
 }
 
 bool SelectMoveTool::mouse_press(Viewport& view, QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return false;
   finish();
-  const auto hit = view.pick_item(event->position());
+  const std::optional<std::size_t> waypoint = handle_at(view, event->position());
+  const auto hit = waypoint ? document_.selection() : view.pick_item(event->position());
   document_.set_selection(hit);
   if (!hit) return false;
 
   scene::ItemValue start = scene::item_value(document_.course(), *hit);
   Mode mode = Mode::plane;
   if (event->modifiers() & Qt::ShiftModifier) mode = Mode::height;
-  if ((event->modifiers() & Qt::ControlModifier) && yaw_of(start) != nullptr) mode = Mode::yaw;
+  if (!waypoint && (event->modifiers() & Qt::ControlModifier) && yaw_of(start) != nullptr) mode = Mode::yaw;
   Eigen::Vector3d facing = -view.pick_ray(event->position()).direction;
   facing.z() = 0;
   if (facing.norm() < 1e-6) facing = Eigen::Vector3d::UnitX();  // looking straight down: any vertical plane
-  Drag drag{*hit, start, mode, event->position(), Eigen::Vector3d::Zero(), facing.normalized()};
+  Drag drag{*hit, start, mode, event->position(), Eigen::Vector3d::Zero(), facing.normalized(), waypoint};
   if (mode != Mode::yaw) {
     const auto grab = on_drag_plane(view, event->position(), drag);
     if (!grab) return true;  // selected, but the plane is edge-on: nothing to drag
     drag.grab = *grab;
   }
   drag_ = drag;
-  document_.begin_transaction(mode == Mode::yaw ? "Rotate" : "Move");
+  document_.begin_transaction(mode == Mode::yaw ? "Rotate" : waypoint ? "Move waypoint" : "Move");
   return true;
 }
 
@@ -132,14 +153,18 @@ bool SelectMoveTool::mouse_move(Viewport& view, QMouseEvent* event) {
     if (drag_->mode == Mode::plane) delta.z() = 0;
     if (drag_->mode == Mode::height) delta.head<2>().setZero();
     // The anchor lands on the grid (or the centimetre) in the directions it moves.
-    const Eigen::Vector3d from = scene::item_anchor(drag_->start);
+    const Eigen::Vector3d from = drag_->anchor();
     Eigen::Vector3d to = snapped(from + delta, snap());
     for (int i = 0; i < 3; ++i) {
       if (delta[i] == 0.0) to[i] = from[i];
     }
-    value = scene::translated(value, to - from);
+    if (drag_->waypoint) {
+      std::get<scene::Obstacle>(value).motion->waypoints[*drag_->waypoint] = to;
+    } else {
+      value = scene::translated(value, to - from);
+    }
   }
-  document_.execute(std::make_unique<scene::ReplaceItem>("Move", drag_->item, value, true));
+  document_.execute(std::make_unique<scene::ReplaceItem>(drag_->waypoint ? "Move waypoint" : "Move", drag_->item, value, true));
   return true;
 }
 

@@ -1,6 +1,8 @@
 #include "slalom/ui/playback/flight_overlays.hpp"
 
+#include "slalom/scene/course_flight.hpp"
 #include "slalom/ui/playback/playback.hpp"
+#include "slalom/ui/render/motion_marks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -68,12 +70,30 @@ Overlays flight_overlays(const FlightSnapshot& snapshot, const scene::Course& co
     o.polylines.push_back(polyline(snapshot.emergency.path, rgba));
   }
   for (const InjectedObstacle& i : snapshot.injected) add(outline(i.shape, i.sensed ? kSensedRgba : kGhostRgba));
-  // The course's own unknown obstacles are ghosted by the renderer; once sensed they are outlined.
-  for (std::size_t i = 0; i < course.obstacles.size(); ++i) {
-    const scene::Obstacle& ob = course.obstacles[i];
-    if (ob.known || std::find(snapshot.unsensed.begin(), snapshot.unsensed.end(), i) != snapshot.unsensed.end()) continue;
-    if (const auto* b = std::get_if<scene::BoxShape>(&ob.shape)) add(outline(*b, kSensedRgba));
-    if (const auto* s = std::get_if<scene::SphereShape>(&ob.shape)) add(outline(*s, kSensedRgba));
+  // A moving obstacle is sensed afresh at every step: outlined while the aircraft has it in range.
+  const auto in_range = [&](const InjectedShape& shape) {
+    return o.aircraft_position && distance(shape, *o.aircraft_position) <= course.aircraft.sensor_range;
+  };
+  for (const InjectedTraffic& traffic : snapshot.traffic) {
+    if (t < traffic.appears_at_s) continue;  // not in the world yet
+    const InjectedShape now = traffic.shape_at(t);
+    add(outline(now, in_range(now) ? kSensedRgba : kGhostRgba));
+    const Eigen::Vector3d at = traffic.motion().position_at(t);
+    if ((traffic.to - at).norm() > 1e-6) o.polylines.push_back({{at.cast<float>(), traffic.to.cast<float>()}, kMotionPathRgba});
+  }
+  // The course's own unknown obstacles are ghosted by the renderer (moving ones where they are at t);
+  // once sensed they are outlined.
+  const scene::Course now = scene::course_at(course, t);
+  for (std::size_t i = 0; i < now.obstacles.size(); ++i) {
+    const scene::Obstacle& ob = now.obstacles[i];
+    if (ob.known) continue;
+    InjectedShape shape;
+    if (const auto* b = std::get_if<scene::BoxShape>(&ob.shape)) shape = *b;
+    else if (const auto* s = std::get_if<scene::SphereShape>(&ob.shape)) shape = *s;
+    else continue;
+    const bool sensed = ob.motion ? in_range(shape)
+                                  : std::find(snapshot.unsensed.begin(), snapshot.unsensed.end(), i) == snapshot.unsensed.end();
+    if (sensed) add(outline(shape, kSensedRgba));
   }
   return o;
 }

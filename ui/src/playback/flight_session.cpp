@@ -39,7 +39,20 @@ FlightSession::FlightSession(const scene::Course& course, const std::filesystem:
 }
 
 
+void FlightSession::inject(const InjectedTraffic& traffic) {
+  const std::lock_guard lock(traffic_mutex_);
+  traffic_queue_.push_back(traffic);
+}
+
 rt::FlightStatus FlightSession::step() {
+  {
+    const std::lock_guard lock(traffic_mutex_);
+    for (const InjectedTraffic& t : traffic_queue_) {
+      runtime_.add_traffic(t.as_traffic(course_.obstacles.size() + traffic_.size()));
+      traffic_.push_back(t);
+    }
+    traffic_queue_.clear();
+  }
   const double t = time();  // the runtime senses at the start of a step
   const rt::FlightStatus status = runtime_.step();
   const std::size_t sensed = sensed_count(course_, *world_);
@@ -66,11 +79,13 @@ FlightSnapshot FlightSession::snapshot() const {
   s.flown.events = r.events;
   s.flown.replans = r.replans;
   s.flown.emergencies = r.emergencies;
+  s.flown.traffic = r.traffic;
   s.path = runtime_.path();
   if (!r.global_routes.empty()) s.global_route = r.global_routes.back().points;
   if (!r.local_plans.empty()) s.local = r.local_plans.back();
   s.emergency = r.emergency.value_or(runtime_.emergency_plan());
   s.injected = world_->injected();
+  s.traffic = traffic_;
   s.unsensed = world_->environment().unsensed();
   s.sensed_at = sensed_at_;
   return s;

@@ -36,6 +36,15 @@ void FlightWorker::inject(const InjectedShape& shape) {
   }
 }
 
+void FlightWorker::inject(const InjectedTraffic& traffic) {
+  const std::lock_guard lock(mutex_);
+  if (session_ != nullptr) {
+    session_->inject(traffic);
+  } else {
+    pending_traffic_.push_back(traffic);
+  }
+}
+
 std::optional<FlightSnapshot> FlightWorker::snapshot() const {
   const std::lock_guard lock(mutex_);
   return snapshot_;
@@ -72,6 +81,8 @@ void FlightWorker::run(MakeSession make) {
     session_ = session.get();
     for (const InjectedShape& s : pending_) session->inject(s);
     pending_.clear();
+    for (const InjectedTraffic& t : pending_traffic_) session->inject(t);
+    pending_traffic_.clear();
   }
   publish(*session);
   ready_ = true;

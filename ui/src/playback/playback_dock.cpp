@@ -6,6 +6,7 @@
 #include "slalom/ui/playback/flight_overlays.hpp"
 #include "slalom/ui/playback/playback.hpp"
 #include "slalom/ui/playback/playback_timeline.hpp"
+#include "slalom/ui/render/motion_marks.hpp"
 #include "slalom/ui/render/viewport.hpp"
 
 #include <QCheckBox>
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace slalom::ui {
 
@@ -41,25 +43,8 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
     : QWidget(parent),
       viewport_(viewport),
       restore_tool_(std::move(restore_tool)),
-      tool_(
-          [this](Viewport& view, const QPointF& at) {
-            const auto point = injection_point(view, at);
-            if (!point) return false;
-            if (!inject_at(*point)) {
-              notice_ = tr("an obstacle is already placed there");
-              notice_clock_.start();
-              status_->setText(status_text());
-            }
-            return true;
-          },
-          [this](Viewport& view, const QPointF& at) {
-            const auto point = injection_point(view, at);
-            view.set_ghost(point ? outline_of(scene::Obstacle{std::visit([](const auto& s) -> scene::ObstacleShape { return s; },
-                                                                          shape_at(*point)),
-                                                               false},
-                                              kPreviewRgba)
-                                 : std::vector<Polyline>{});
-          }) {
+      tool_([this](Viewport& view, const QPointF& at) { return click(view, at); },
+            [this](Viewport& view, const QPointF& at) { preview(view, at); }) {
   play_button_ = new QPushButton(tr("Play"));
   play_button_->setCheckable(true);
   speed_box_ = new QComboBox;
@@ -75,13 +60,23 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
   size_box_->setValue(15.0);
   size_box_->setSuffix(tr(" m"));
   size_box_->setToolTip(tr("Sphere radius or half the box side"));
+  moving_box_ = new QCheckBox(tr("Moving"));
+  moving_box_->setToolTip(tr("Inject a moving obstacle: click where it starts, then where it heads"));
+  moving_speed_ = new QDoubleSpinBox;
+  moving_speed_->setObjectName("inject_speed");
+  moving_speed_->setRange(0.1, 50.0);
+  moving_speed_->setDecimals(1);
+  moving_speed_->setValue(1.5);
+  moving_speed_->setSuffix(tr(" m/s"));
+  moving_speed_->setToolTip(tr("Speed of an injected moving obstacle"));
   auto* restart = new QPushButton(tr("Fly Again"));
   timeline_ = new PlaybackTimeline;
   status_ = new QLabel;
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   auto* controls = new QHBoxLayout;
-  for (QWidget* w : std::initializer_list<QWidget*>{restart, play_button_, speed_box_, chase_box_, inject_button_, shape_box_, size_box_})
+  for (QWidget* w : std::initializer_list<QWidget*>{restart, play_button_, speed_box_, chase_box_, inject_button_, shape_box_, size_box_,
+                                                    moving_box_, moving_speed_})
     controls->addWidget(w);
   controls->addStretch();
   auto* layout = new QVBoxLayout(this);
@@ -93,6 +88,7 @@ PlaybackDock::PlaybackDock(Viewport* viewport, std::function<void()> restore_too
   connect(play_button_, &QPushButton::toggled, this, [this](bool on) { set_playing(on); });
   connect(chase_box_, &QCheckBox::toggled, this, [this](bool on) { set_chase(on); });
   connect(inject_button_, &QPushButton::toggled, this, [this](bool on) { set_inject_tool(on); });
+  connect(moving_box_, &QCheckBox::toggled, this, [this](bool on) { set_moving(on); });
   connect(timeline_, &PlaybackTimeline::seek_requested, this, [this](double t) { seek(t); });
 
   timer_ = new QTimer(this);
@@ -137,6 +133,9 @@ void PlaybackDock::stop() {
   worker_.reset();
   snapshot_.reset();
   placed_.clear();
+  placed_traffic_.clear();
+  moving_from_.reset();
+  if (viewport_ != nullptr) viewport_->set_scene_time(std::nullopt);  // the course as the file puts it
   time_ = 0.0;
   set_playing(false);
   timer_->stop();
@@ -178,6 +177,7 @@ void PlaybackDock::set_chase(bool chase) {
 void PlaybackDock::set_inject_tool(bool on) {
   const QSignalBlocker block(inject_button_);
   inject_button_->setChecked(on);
+  moving_from_.reset();
   if (viewport_ == nullptr) return;
   if (on) {
     viewport_->set_tool(&tool_);
@@ -197,6 +197,65 @@ InjectedShape PlaybackDock::shape_at(const Eigen::Vector3d& centre) const {
   return scene::BoxShape{centre - Eigen::Vector3d::Constant(size), centre + Eigen::Vector3d::Constant(size)};
 }
 
+void PlaybackDock::set_moving(bool moving) {
+  const QSignalBlocker block(moving_box_);
+  moving_box_->setChecked(moving);
+  moving_from_.reset();
+  if (viewport_ != nullptr) viewport_->set_ghost({});
+}
+
+void PlaybackDock::set_moving_speed(double speed_mps) { moving_speed_->setValue(speed_mps); }
+
+bool PlaybackDock::click(Viewport& view, const QPointF& at) {
+  const auto point = injection_point(view, at);
+  if (!point) return false;
+  notice_.clear();
+  if (moving_box_->isChecked() && !moving_from_) {
+    moving_from_ = point;
+    notice_ = tr("click where it heads");
+  } else if (moving_box_->isChecked()) {
+    inject_moving(*std::exchange(moving_from_, std::nullopt), *point);
+    view.set_ghost({});
+  } else if (!inject_at(*point)) {
+    notice_ = tr("an obstacle is already placed there");
+  }
+  notice_clock_.start();
+  status_->setText(status_text());
+  return true;
+}
+
+// The obstacle a click would drop; between the two clicks of a moving one, it where it starts and the
+// line to where it would head.
+void PlaybackDock::preview(Viewport& view, const QPointF& at) const {
+  const auto point = injection_point(view, at);
+  if (!point) {
+    view.set_ghost({});
+    return;
+  }
+  const auto ghost_at = [&](const Eigen::Vector3d& centre) {
+    return outline_of(scene::Obstacle{std::visit([](const auto& s) -> scene::ObstacleShape { return s; }, shape_at(centre)), false},
+                      kPreviewRgba);
+  };
+  std::vector<Polyline> ghost = ghost_at(moving_from_.value_or(*point));
+  if (moving_from_) ghost.push_back({{moving_from_->cast<float>(), point->cast<float>()}, kMotionPathRgba});
+  view.set_ghost(std::move(ghost));
+}
+
+bool PlaybackDock::inject_moving(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  if (!worker_) return false;
+  const InjectedTraffic traffic{shape_at(from), to, moving_speed_->value(), time_};
+  worker_->inject(traffic);
+  placed_traffic_.push_back(traffic);
+  draw();
+  return true;
+}
+
+std::vector<InjectedTraffic> PlaybackDock::injected_traffic() const {
+  std::vector<InjectedTraffic> all = snapshot_ ? snapshot_->traffic : std::vector<InjectedTraffic>{};
+  all.insert(all.end(), placed_traffic_.begin(), placed_traffic_.end());
+  return all;
+}
+
 bool PlaybackDock::inject_at(const Eigen::Vector3d& centre) {
   if (!worker_) return false;
   const InjectedShape shape = shape_at(centre);
@@ -210,7 +269,9 @@ bool PlaybackDock::inject_at(const Eigen::Vector3d& centre) {
   return true;
 }
 
-std::size_t PlaybackDock::injected_count() const { return placed_.size() + (snapshot_ ? snapshot_->injected.size() : 0); }
+std::size_t PlaybackDock::injected_count() const {
+  return placed_.size() + injected_traffic().size() + (snapshot_ ? snapshot_->injected.size() : 0);
+}
 
 std::optional<Eigen::Vector3d> PlaybackDock::injection_point(const Viewport& view, const QPointF& at) const {
   if (!snapshot_ || snapshot_->flown.trajectory.empty()) return std::nullopt;
@@ -257,6 +318,9 @@ void PlaybackDock::tick() {
       return std::any_of(snapshot_->injected.begin(), snapshot_->injected.end(),
                          [&](const InjectedObstacle& o) { return o.shape == shape; });
     });
+    std::erase_if(placed_traffic_, [&](const InjectedTraffic& traffic) {
+      return std::find(snapshot_->traffic.begin(), snapshot_->traffic.end(), traffic) != snapshot_->traffic.end();
+    });
   }
   if (!worker_->error().empty()) {
     status_->setText(tr("Cannot fly: %1").arg(QString::fromStdString(worker_->error())));
@@ -286,11 +350,13 @@ void PlaybackDock::draw() {
   timeline_->set_time(time_);
   status_->setText(status_text());
   if (viewport_ == nullptr) return;
-  if (placed_.empty()) {
+  viewport_->set_scene_time(time_);
+  if (placed_.empty() && placed_traffic_.empty()) {
     viewport_->set_overlays(flight_overlays(s, *course_, time_));
   } else {
     FlightSnapshot with_placed = s;
     for (const InjectedShape& shape : placed_) with_placed.injected.push_back({shape, false});
+    with_placed.traffic.insert(with_placed.traffic.end(), placed_traffic_.begin(), placed_traffic_.end());
     viewport_->set_overlays(flight_overlays(with_placed, *course_, time_));
   }
   if (chase_ && !s.flown.trajectory.empty()) {
@@ -306,6 +372,14 @@ QString PlaybackDock::status_text() const {
   if (!snapshot_) return tr("Not flying");
   const FlightSnapshot& s = *snapshot_;
   const auto sensed = std::count_if(s.injected.begin(), s.injected.end(), [](const InjectedObstacle& o) { return o.sensed; });
+  // What the flight has taken in of the moving ones: its closest approach to each (runtime order: the
+  // course's moving obstacles first).
+  QString traffic;
+  const std::size_t course_moving = s.flown.traffic.size() - std::min(s.flown.traffic.size(), s.traffic.size());
+  for (std::size_t i = course_moving; i < s.flown.traffic.size(); ++i) {
+    const double closest = s.flown.traffic[i].closest;
+    if (std::isfinite(closest)) traffic += tr(" | moving %1: closest %2 m").arg(i - course_moving + 1).arg(closest, 0, 'f', 1);
+  }
   QString text = tr("t %1 s of %2 s flown | %3 | replans %4 | emergencies %5 | injected %6 (%7 sensed)")
                      .arg(time_, 0, 'f', 1)
                      .arg(flown_until(s), 0, 'f', 1)
@@ -314,6 +388,7 @@ QString PlaybackDock::status_text() const {
                      .arg(s.flown.emergencies)
                      .arg(injected_count())
                      .arg(sensed);
+  text += traffic;
   if (!s.reason.empty()) text += tr(" | %1").arg(QString::fromStdString(s.reason));
   if (!notice_.isEmpty() && notice_clock_.isValid() && notice_clock_.elapsed() < kNoticeMs) text += " | " + notice_;
   return text;

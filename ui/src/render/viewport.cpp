@@ -1,6 +1,8 @@
 #include "slalom/ui/render/viewport.hpp"
 
 #include "slalom/scene/commands.hpp"
+#include "slalom/scene/course_flight.hpp"
+#include "slalom/ui/render/motion_marks.hpp"
 #include "slalom/ui/render/picking.hpp"
 #include "slalom/ui/render/renderer.hpp"
 
@@ -11,6 +13,7 @@
 #include <QWheelEvent>
 #include <QtDebug>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -31,6 +34,15 @@ std::set<std::string> referenced_files(const scene::Course& course) {
   return files;
 }
 
+bool has_motion(const scene::Course& course) {
+  return std::any_of(course.obstacles.begin(), course.obstacles.end(), [](const scene::Obstacle& o) { return o.motion.has_value(); });
+}
+
+// What the view draws and picks: the course, with its moving obstacles at the scene time.
+scene::Course course_drawn_at(const scene::Course& course, std::optional<double> t) {
+  return t && has_motion(course) ? scene::course_at(course, *t) : course;
+}
+
 }  // namespace
 
 struct Viewport::Impl {
@@ -38,6 +50,7 @@ struct Viewport::Impl {
   std::string course_dir;
   RenderScene scene;  // a copy of *course with what it references, read when the references change
   std::set<std::string> scene_files;
+  std::optional<double> scene_time;
   std::optional<scene::ItemRef> selection;
   std::vector<scene::ItemRef> highlighted;
   Overlays overlays;
@@ -80,7 +93,7 @@ Viewport::~Viewport() {
 void Viewport::set_course(const scene::Course* course, const std::string& course_dir) {
   impl_->course = course;
   impl_->course_dir = course_dir;
-  impl_->scene = course ? make_render_scene(*course, course_dir) : RenderScene{};
+  impl_->scene = course ? make_render_scene(course_drawn_at(*course, impl_->scene_time), course_dir) : RenderScene{};
   impl_->scene_files = course ? referenced_files(*course) : std::set<std::string>{};
   impl_->scene_dirty = true;
   fit_to_course();
@@ -108,10 +121,23 @@ void Viewport::course_changed() {
     emit scene_problems_changed();
     return;
   }
-  impl_->scene.course = *impl_->course;
+  impl_->scene.course = course_drawn_at(c, impl_->scene_time);
   impl_->course_dirty = true;
   update();
 }
+
+void Viewport::set_scene_time(std::optional<double> t) {
+  if (t == impl_->scene_time) return;
+  impl_->scene_time = t;
+  if (!impl_->course || !has_motion(*impl_->course)) return;
+  impl_->scene.course = course_drawn_at(*impl_->course, t);
+  impl_->course_dirty = true;
+  update();
+}
+
+std::optional<double> Viewport::scene_time() const { return impl_->scene_time; }
+
+const scene::Course& Viewport::drawn_course() const { return impl_->scene.course; }
 
 void Viewport::set_selection(std::optional<scene::ItemRef> item) {
   impl_->selection = item;
@@ -254,11 +280,12 @@ void Viewport::paintGL() {
   } else if (v.course_dirty) {
     v.renderer->set_course(v.scene.course);
   }
-  if (v.overlays_dirty && v.ghost.empty()) v.renderer->set_overlays(v.overlays);
-  if (v.overlays_dirty && !v.ghost.empty()) {
-    Overlays with_ghost = v.overlays;
-    with_ghost.polylines.insert(with_ghost.polylines.end(), v.ghost.begin(), v.ghost.end());
-    v.renderer->set_overlays(with_ghost);
+  // Over the tool's overlays: the moving obstacles' paths and the selected one's waypoint handles (of the
+  // course as edited, not as drawn at the scene time), then the tool's ghost.
+  if (v.overlays_dirty || v.course_dirty || v.scene_dirty || v.decorations_dirty) {
+    Overlays drawn = v.course ? with_marks(v.overlays, motion_marks(*v.course, v.selection)) : v.overlays;
+    drawn.polylines.insert(drawn.polylines.end(), v.ghost.begin(), v.ghost.end());
+    v.renderer->set_overlays(drawn);
   }
   if (v.aircraft_dirty) v.renderer->set_aircraft_mesh(*v.aircraft_mesh);
   v.aircraft_dirty = false;

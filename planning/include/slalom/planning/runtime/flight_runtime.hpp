@@ -117,6 +117,9 @@ class FlightRuntime {
   void reset(const RuntimeProblem& problem);  // plans the initial global route
   FlightStatus step();                        // one control step
   FlightStatus run();                         // steps until the status is no longer `running`
+  // A moving obstacle that enters the simulated world now (the studio's inject tool): sensed and
+  // predicted from the next step on like the problem's own traffic. Its id must be new.
+  void add_traffic(const MovingObstacle& obstacle);
 
   const RuntimeResult& result() const { return result_; }
   AircraftState state() const { return model_->state(); }

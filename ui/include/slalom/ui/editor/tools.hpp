@@ -34,7 +34,9 @@ class EditorTool : public ViewportTool {
 
 // Left click picks an item and selects it (empty space clears the selection and leaves the camera the
 // drag); dragging moves it on the horizontal plane at its height, shift-drag changes its height,
-// ctrl-drag turns a gate or the start about the vertical. A whole drag is one undo step; Esc cancels it.
+// ctrl-drag turns a gate or the start about the vertical. A selected moving obstacle's waypoint handles
+// (motion_marks.hpp) come first: a press within kHandlePx of one drags that waypoint the same ways.
+// A whole drag is one undo step; Esc cancels it.
 class SelectMoveTool : public EditorTool {
  public:
   SelectMoveTool(scene::CourseDocument& document, std::function<Snap()> snap = {})
@@ -46,6 +48,7 @@ class SelectMoveTool : public EditorTool {
   void finish() override;
 
   static constexpr double kYawDegPerPixel = 0.5;
+  static constexpr double kHandlePx = 10.0;
 
  private:
   enum class Mode { plane, height, yaw };
@@ -56,7 +59,11 @@ class SelectMoveTool : public EditorTool {
     QPointF press;
     Eigen::Vector3d grab;          // where the pick ray met the drag plane at the press
     Eigen::Vector3d plane_normal;  // height mode: the vertical plane through the item facing the camera
+    std::optional<std::size_t> waypoint = std::nullopt;  // the motion waypoint dragged, else the item
+    Eigen::Vector3d anchor() const;  // the point that lands on the grid: the item's anchor or the waypoint
   };
+  // The selected moving obstacle's waypoint drawn nearest `pos`, within kHandlePx.
+  std::optional<std::size_t> handle_at(const Viewport& view, const QPointF& pos) const;
   std::optional<Eigen::Vector3d> on_drag_plane(const Viewport& view, const QPointF& pos, const Drag& drag) const;
 
   Snap snap() const { return snap_ ? snap_() : Snap{}; }

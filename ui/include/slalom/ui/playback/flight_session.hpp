@@ -6,6 +6,7 @@
 #include "slalom/scene/course.hpp"
 #include "slalom/scene/course_flight.hpp"
 #include "slalom/ui/playback/injectable_world.hpp"
+#include "slalom/ui/playback/injected_traffic.hpp"
 
 #include "slalom/planning/primitive_table.hpp"
 #include "slalom/planning/runtime/flight_runtime.hpp"
@@ -14,6 +15,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -31,6 +33,7 @@ struct FlightSnapshot {
   std::optional<planning::runtime::LocalPlan> local;   // the latest local plan
   planning::runtime::LoiterPlan emergency;             // the emergency plan kept up to date
   std::vector<InjectedObstacle> injected;
+  std::vector<InjectedTraffic> traffic;  // injected moving obstacles the runtime has taken in, in order
   std::vector<std::size_t> unsensed;  // the course's unknown obstacles not sensed yet
   std::vector<double> sensed_at;      // times at which unknown obstacles (course or injected) were sensed
 };
@@ -51,6 +54,9 @@ class FlightSession {
 
   // Thread-safe (the world's queue): sensed by the runtime within range, as the course's unknown obstacles.
   void inject(const InjectedShape& shape) { world_->inject(shape); }
+  // Thread-safe: a moving obstacle entering the world, taken in by the runtime before its next step
+  // (its id in the runtime's traffic: after the course's obstacles, in injection order).
+  void inject(const InjectedTraffic& traffic);
 
   FlightSnapshot snapshot() const;
   const planning::runtime::FlightRuntime& runtime() const { return runtime_; }
@@ -66,6 +72,9 @@ class FlightSession {
   planning::runtime::FlightRuntime runtime_;
   std::vector<double> sensed_at_;
   std::size_t sensed_ = 0;
+  std::vector<InjectedTraffic> traffic_;  // taken in (the runtime's thread)
+  mutable std::mutex traffic_mutex_;      // guards traffic_queue_
+  std::vector<InjectedTraffic> traffic_queue_;
 };
 
 // The point `distance` metres along `path` past the point of it nearest to `position` (the path's end

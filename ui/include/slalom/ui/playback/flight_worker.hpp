@@ -31,6 +31,7 @@ class FlightWorker {
   void set_target_time(double t);
   // Queued for the session (or for when it exists): sensed like the course's unknown obstacles.
   void inject(const InjectedShape& shape);
+  void inject(const InjectedTraffic& traffic);  // the same for a moving obstacle
 
   // The latest published state; nullopt until the session is made. Published at most every 15 ms of
   // wall time while stepping, and whenever the flight waits or ends.
@@ -48,6 +49,7 @@ class FlightWorker {
   double target_ = 0.0;
   bool stop_ = false;
   std::vector<InjectedShape> pending_;  // injected before the session existed
+  std::vector<InjectedTraffic> pending_traffic_;
   std::optional<FlightSnapshot> snapshot_;
   std::string error_;
   std::atomic<bool> ready_{false};

@@ -28,7 +28,9 @@ class Viewport;
 
 // Flies the course on a worker thread and plays it back in the viewport as it flies: play/pause, a
 // speed of 1x to 100x, a timeline with the planning calls marked, a chase camera, and the inject tool
-// (click to drop a sphere or box as an unknown obstacle; the runtime senses it and replans). The worker
+// (click to drop a sphere or box as an unknown obstacle; the runtime senses it and replans; with Moving
+// on, a first click where it starts and a second where it heads, at the speed beside it). The view
+// draws the course at the playback's time: its moving obstacles move with the timeline. The worker
 // runs the simulated flight a little ahead of the playback time, never to the end, so an obstacle
 // dropped ahead of the aircraft is met. The view shows the trail, the aircraft (assets/meshes/aircraft.obj),
 // its sensor range, the latest global route, local motion tree and path, and the emergency plan.
@@ -59,6 +61,13 @@ class PlaybackDock : public QWidget {
   // Where a click of the inject tool drops it: onto the flown or planned path under the cursor (within
   // a few pixels), else at the aircraft's height. nullopt: no flight yet, or the ray misses.
   std::optional<Eigen::Vector3d> injection_point(const Viewport& view, const QPointF& at) const;
+  // A moving obstacle of the dock's shape and size appearing at `from` now (the playback's time) and
+  // heading for `to` at the dock's speed. False: no flight.
+  bool inject_moving(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  void set_moving(bool moving);  // the inject tool drops moving obstacles (two clicks) or fixed ones
+  void set_moving_speed(double speed_mps);
+  // The moving obstacles injected so far (taken in by the flight or not), with their motions.
+  std::vector<InjectedTraffic> injected_traffic() const;
   std::size_t injected_count() const;  // placed so far, whether the flight has taken them in or not
   // The same, `distance` metres ahead of the shown aircraft along the path it follows.
   bool inject_ahead(double distance);
@@ -78,6 +87,8 @@ class PlaybackDock : public QWidget {
  private:
   void draw();
   InjectedShape shape_at(const Eigen::Vector3d& centre) const;
+  bool click(Viewport& view, const QPointF& at);               // the inject tool's click
+  void preview(Viewport& view, const QPointF& at) const;        // and what it shows under the cursor
 
   Viewport* viewport_;
   std::function<void()> restore_tool_;
@@ -86,6 +97,8 @@ class PlaybackDock : public QWidget {
   std::unique_ptr<FlightWorker> worker_;
   std::optional<FlightSnapshot> snapshot_;
   std::vector<InjectedShape> placed_;  // injected, not in a snapshot yet: drawn from the click on
+  std::vector<InjectedTraffic> placed_traffic_;  // the same for moving ones
+  std::optional<Eigen::Vector3d> moving_from_;   // the first click of a moving obstacle
   ClickTool tool_;  // the inject tool: drops at the aircraft's height
   double time_ = 0.0;
   bool playing_ = false;
@@ -101,6 +114,8 @@ class PlaybackDock : public QWidget {
   QPushButton* inject_button_;
   QComboBox* shape_box_;
   QDoubleSpinBox* size_box_;
+  QCheckBox* moving_box_;
+  QDoubleSpinBox* moving_speed_;
   PlaybackTimeline* timeline_;
   QLabel* status_;
   QTimer* timer_;

@@ -46,6 +46,11 @@ class Viewport : public QOpenGLWidget {
   // The course is not owned; call course_changed() after any change so GPU buffers are rebuilt.
   void set_course(const scene::Course* course, const std::string& course_dir = {});
   void course_changed();
+  // The time the course is drawn at: every moving obstacle where its motion has taken it then (the
+  // playback's time, as `slalom render --at` draws it). nullopt: where the file puts it (editing).
+  void set_scene_time(std::optional<double> t);
+  std::optional<double> scene_time() const;
+  const scene::Course& drawn_course() const;  // the course as drawn and picked: at the scene time
   void set_selection(std::optional<scene::ItemRef> item);
   void set_highlighted(const std::vector<scene::ItemRef>& items);  // problems panel: drawn in warning colour
   void set_overlays(Overlays overlays);
