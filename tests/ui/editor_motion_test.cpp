@@ -228,7 +228,7 @@ TEST_F(MotionTest, AMovingObstacleInjectedDuringPlaybackIsFlownAroundWithoutCont
   EXPECT_LT((traffic.motion().position_at(injected_at) - traffic.from()).norm(), 1e-9);
   EXPECT_LT((traffic.motion().position_at(injected_at + 10) - (traffic.from() + 10 * speed * (to - from).normalized())).norm(), 1e-6);
 
-  playback.set_speed(20);
+  playback.set_speed(100);
   playback.set_playing(true);
   ASSERT_TRUE(test::wait_until([&] { return playback.worker() && playback.worker()->finished() && !playback.playing(); },
                                kFlightTimeoutMs));
@@ -253,6 +253,7 @@ TEST_F(MotionTest, AMovingObstacleInjectedDuringPlaybackIsFlownAroundWithoutCont
   ASSERT_EQ(done.flown.traffic.size(), 1u);
   EXPECT_GT(done.flown.traffic[0].closest, 0.5);
   EXPECT_GE(done.flown.traffic[0].detours, 1u);
+  EXPECT_TRUE(playback.status_text().contains("injected 1 (1 sensed)")) << playback.status_text().toStdString();
   EXPECT_TRUE(playback.status_text().contains("moving 1: closest")) << playback.status_text().toStdString();
 
   FlightSession plain(testing::straight_course(), {});

@@ -371,7 +371,13 @@ void PlaybackDock::draw() {
 QString PlaybackDock::status_text() const {
   if (!snapshot_) return tr("Not flying");
   const FlightSnapshot& s = *snapshot_;
-  const auto sensed = std::count_if(s.injected.begin(), s.injected.end(), [](const InjectedObstacle& o) { return o.sensed; });
+  auto sensed = std::count_if(s.injected.begin(), s.injected.end(), [](const InjectedObstacle& o) { return o.sensed; });
+  // A moving one is sensed once the flight has had it in range.
+  sensed += std::count_if(s.traffic.begin(), s.traffic.end(), [&](const InjectedTraffic& traffic) {
+    return std::any_of(s.flown.trajectory.begin(), s.flown.trajectory.end(), [&](const planning::runtime::TrajectorySample& p) {
+      return p.t >= traffic.appears_at_s && distance(traffic.shape_at(p.t), p.position) <= course_->aircraft.sensor_range;
+    });
+  });
   // What the flight has taken in of the moving ones: its closest approach to each (runtime order: the
   // course's moving obstacles first).
   QString traffic;

@@ -15,9 +15,10 @@
 
 namespace slalom::ui {
 
-inline const Eigen::Vector4f kMotionPathRgba{1.0f, 0.85f, 0.35f, 0.8f};
-inline const Eigen::Vector4f kWaypointHandleRgba{1.0f, 0.95f, 0.6f, 1.0f};
-inline constexpr float kWaypointHandlePx = 11.0f;
+// Opaque: the view's framebuffer alpha reaches the window compositor, so a translucent line is tinted.
+inline const Eigen::Vector4f kMotionPathRgba{1.0f, 0.85f, 0.35f, 1.0f};
+inline const Eigen::Vector4f kWaypointHandleRgba{0.25f, 0.85f, 1.0f, 1.0f};  // the selection's colour
+inline constexpr float kWaypointHandlePx = 12.0f;
 
 // The centre of a box or sphere (what a motion moves); a mesh's translate.
 Eigen::Vector3d obstacle_centre(const scene::Obstacle& obstacle);
