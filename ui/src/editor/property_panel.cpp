@@ -153,7 +153,8 @@ int PropertyPanel::layout_signature() const {
 // The motion of a box or sphere: "Moves" gives it one (a waypoint 50 m on) or takes it away; speed,
 // loop and the waypoints follow, each edit one undoable step like any other field.
 void PropertyPanel::add_motion(const QString& kind) {
-  const scene::WorldBounds world = document_.course().world;
+  // The world when the edit is made: Course Settings may have changed it since the rows were built.
+  const auto world = [this] { return document_.course().world; };
   add_flag(kind + ".moving", tr("Moves"), [](const ItemValue& v) { return obstacle(v).motion.has_value(); },
            [world](ItemValue& v, bool on) {
              if (on == obstacle(v).motion.has_value()) return;
@@ -162,7 +163,7 @@ void PropertyPanel::add_motion(const QString& kind) {
                return;
              }
              obstacle(v).motion = scene::ObstacleMotion{
-                 {next_waypoint(world, obstacle_centre(obstacle(v)), kNewWaypointM)}, kNewMotionSpeedMps, false};
+                 {next_waypoint(world(), obstacle_centre(obstacle(v)), kNewWaypointM)}, kNewMotionSpeedMps, false};
            });
   const auto value = scene::item_value(document_.course(), *shown_);
   const auto& o = std::get<scene::Obstacle>(value);
@@ -190,7 +191,7 @@ void PropertyPanel::add_motion(const QString& kind) {
   connect(add, &QPushButton::clicked, this, [this, world] {
     commit(tr("Add waypoint"), [&](ItemValue& v) {
       auto& w = motion(v).waypoints;
-      w.push_back(next_waypoint(world, w.back(), kNewWaypointM));
+      w.push_back(next_waypoint(world(), w.back(), kNewWaypointM));
     });
   });
   connect(remove, &QPushButton::clicked, this, [this] {
