@@ -51,6 +51,7 @@ struct Viewport::Impl {
   RenderScene scene;  // a copy of *course with what it references, read when the references change
   std::set<std::string> scene_files;
   std::optional<double> scene_time;
+  bool drew_marks = false;  // the renderer's overlays hold motion marks
   std::optional<scene::ItemRef> selection;
   std::vector<scene::ItemRef> highlighted;
   Overlays overlays;
@@ -282,10 +283,19 @@ void Viewport::paintGL() {
   }
   // Over the tool's overlays: the moving obstacles' paths and the selected one's waypoint handles (of the
   // course as edited, not as drawn at the scene time), then the tool's ghost.
+  // A course without moving obstacles uploads the overlays as they are, and only when they changed (a
+  // search tree of 100,000 segments is not copied for a selection).
   if (v.overlays_dirty || v.course_dirty || v.scene_dirty || v.decorations_dirty) {
-    Overlays drawn = v.course ? with_marks(v.overlays, motion_marks(*v.course, v.selection)) : v.overlays;
-    drawn.polylines.insert(drawn.polylines.end(), v.ghost.begin(), v.ghost.end());
-    v.renderer->set_overlays(drawn);
+    const MotionMarks marks = v.course ? motion_marks(*v.course, v.selection) : MotionMarks{};
+    const bool has_marks = !marks.paths.empty() || !marks.handles.empty();
+    if (!has_marks && v.ghost.empty() && (v.overlays_dirty || v.drew_marks)) {
+      v.renderer->set_overlays(v.overlays);
+    } else if (has_marks || v.overlays_dirty || v.drew_marks) {
+      Overlays drawn = with_marks(v.overlays, marks);
+      drawn.polylines.insert(drawn.polylines.end(), v.ghost.begin(), v.ghost.end());
+      v.renderer->set_overlays(drawn);
+    }
+    v.drew_marks = has_marks;
   }
   if (v.aircraft_dirty) v.renderer->set_aircraft_mesh(*v.aircraft_mesh);
   v.aircraft_dirty = false;
