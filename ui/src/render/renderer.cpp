@@ -471,6 +471,9 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
   glViewport(0, 0, size.width_px, size.height_px);
   glClearColor(kBackground.x(), kBackground.y(), kBackground.z(), kBackground.w());
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The frame stays opaque: a translucent line or obstacle blends into the colour only. Its alpha in the
+  // framebuffer would reach the window compositor (QOpenGLWidget) and a PNG, tinting what is behind.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
@@ -588,6 +591,7 @@ void Renderer::render(const Camera& camera, const ViewSize& size) {
   r.draw_labels(camera, size);
 
   // Leave the state a host (QOpenGLWidget's compositor) expects.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glLineWidth(1.0f);
