@@ -197,7 +197,7 @@ Environment::Environment(const Course& course, const std::filesystem::path& cour
     const Obstacle& o = course.obstacles[i];
     if (o.motion) continue;  // not in the map: the runtime senses and predicts it (moving_obstacle.hpp)
     if (const auto* b = std::get_if<BoxShape>(&o.shape); b != nullptr && o.known) {
-      map_.add(cells_overlapping(b->min, b->max, r));
+      map_.add_solid(cells_overlapping(b->min, b->max, r));
       continue;
     }
     std::vector<Eigen::Vector3i> cells = voxelize(o.shape, course_dir, r, box);

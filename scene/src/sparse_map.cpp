@@ -73,18 +73,32 @@ double volume(const CellBox& b) {
 }  // namespace
 
 SparseMap::SparseMap(const CellBox& box, int cap_cells)
-    : box_(box), block_min_(block_of(box.min)), cap_(cap_cells), cap2_(static_cast<std::uint16_t>(cap_cells * cap_cells)) {
+    : box_(box),
+      block_min_(block_of(box.min)),
+      blocks_per_axis_(block_of(box.max) - block_min_ + Eigen::Vector3i::Ones()),
+      cap_(cap_cells),
+      cap2_(static_cast<std::uint16_t>(cap_cells * cap_cells)) {
   assert(cap_cells >= 1 && cap_cells <= 255 && !box.empty());
-  if (((block_of(box.max) - block_min_).array() >= kMaxBlocksPerAxis).any())
+  if ((blocks_per_axis_.array() > kMaxBlocksPerAxis).any())
     throw std::invalid_argument("map: the world is more than 2^24 voxels wide on an axis at this resolution");
+  if (blocks_per_axis_.cast<double>().prod() <= static_cast<double>(kMaxDenseIndex))
+    index_.assign(static_cast<std::size_t>(blocks_per_axis_.cast<std::int64_t>().prod()), -1);
 }
 
 std::size_t SparseMap::bytes() const {
-  return slots_.capacity() * sizeof(Slot) + blocks_.capacity() * sizeof(Block) + field_blocks_ * sizeof(Field) +
-         dirty_.capacity() * sizeof(std::int32_t);
+  return index_.capacity() * sizeof(std::int32_t) + slots_.capacity() * sizeof(Slot) + blocks_.capacity() * sizeof(Block) +
+         field_blocks_ * sizeof(Field) + dirty_.capacity() * sizeof(std::int32_t);
 }
 
 SparseMap::Block& SparseMap::block_at(const Eigen::Vector3i& block) {
+  if (!index_.empty()) {
+    std::int32_t& id = index_[dense_slot(block)];
+    if (id < 0) {
+      id = static_cast<std::int32_t>(blocks_.size());
+      blocks_.emplace_back().origin = block * kBlock;
+    }
+    return blocks_[static_cast<std::size_t>(id)];
+  }
   if (2 * (blocks_.size() + 1) > slots_.size()) {
     // Grow at half load; linear probing stays short.
     std::vector<Slot> old = std::move(slots_);
@@ -158,6 +172,78 @@ std::size_t SparseMap::add(const CellBox& cells) {
   return occupied_ - before;
 }
 
+std::size_t SparseMap::add_solid(const CellBox& cells) {
+  const CellBox clipped = cells.intersected(box_);
+  if (clipped.empty()) return 0;
+  const std::size_t before = occupied_;
+  const Eigen::Vector3i lo = block_of(clipped.min), hi = block_of(clipped.max);
+  for (int bz = lo.z(); bz <= hi.z(); ++bz)
+    for (int by = lo.y(); by <= hi.y(); ++by)
+      for (int bx = lo.x(); bx <= hi.x(); ++bx) {
+        const Eigen::Vector3i origin = Eigen::Vector3i(bx, by, bz) * kBlock;
+        const Eigen::Vector3i a = (clipped.min - origin).cwiseMax(0), c = (clipped.max - origin).cwiseMin(kBlock - 1);
+        const std::uint64_t mask = slice_mask(a.x(), c.x(), a.y(), c.y());
+        Block& b = block_at({bx, by, bz});
+        for (int z = a.z(); z <= c.z(); ++z) {
+          std::uint64_t& w = b.bits[static_cast<std::size_t>(z)];
+          occupied_ += static_cast<std::size_t>(std::popcount(mask & ~w));
+          w |= mask;
+        }
+      }
+  solids_.push_back(clipped);
+  return occupied_ - before;
+}
+
+std::uint16_t* SparseMap::field_of(Block& b) {
+  if (!b.field) {
+    b.field = std::make_unique<Field>();
+    b.field->fill(cap2_);
+    ++field_blocks_;
+  }
+  return b.field->data();
+}
+
+// The squared distance from a cell centre to the nearest cell of a box is the sum over the axes of the
+// squared distance to its interval, so each block of the shell is three 8-entry tables and one sum a cell.
+void SparseMap::fold_solid(const CellBox& solid) {
+  const CellBox window = grown(solid, cap_ - 1).intersected(box_);
+  const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
+  const auto axis_table = [&](int axis, int origin, std::array<std::uint32_t, kBlock>& t) {
+    std::uint32_t least = kFar;
+    for (int i = 0; i < kBlock; ++i) {
+      const int c = origin + i;
+      const int d = std::max({0, solid.min[axis] - c, c - solid.max[axis]});  // < cap + 8 in the window
+      t[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(d * d);
+      least = std::min(least, t[static_cast<std::size_t>(i)]);
+    }
+    return least;
+  };
+  std::array<std::uint32_t, kBlock> dx{}, dy{}, dz{};
+  for (int bz = lo.z(); bz <= hi.z(); ++bz) {
+    const std::uint32_t mz = axis_table(2, bz * kBlock, dz);
+    for (int by = lo.y(); by <= hi.y(); ++by) {
+      const std::uint32_t my = axis_table(1, by * kBlock, dy);
+      for (int bx = lo.x(); bx <= hi.x(); ++bx) {
+        const std::uint32_t mx = axis_table(0, bx * kBlock, dx);
+        if (mx + my + mz >= cap2_) continue;                // the whole block is at or beyond the cap
+        if (dx[0] + dx[7] + dy[0] + dy[7] + dz[0] + dz[7] == 0) continue;  // inside the solid: no free cell
+        Block& b = block_at({bx, by, bz});
+        if (std::all_of(b.bits.begin(), b.bits.end(), [](std::uint64_t w) { return w == kAll; })) continue;
+        std::uint16_t* cells = field_of(b);
+        for (int z = 0; z < kBlock; ++z)
+          for (int y = 0; y < kBlock; ++y) {
+            const std::uint32_t base = dz[static_cast<std::size_t>(z)] + dy[static_cast<std::size_t>(y)];
+            std::uint16_t* row = cells + ((z << 6) | (y << 3));
+            for (int x = 0; x < kBlock; ++x) {
+              const std::uint32_t d2 = std::min<std::uint32_t>(base + dx[static_cast<std::size_t>(x)], cap2_);
+              row[x] = std::min(row[x], static_cast<std::uint16_t>(d2));
+            }
+          }
+      }
+    }
+  }
+}
+
 // The occupied cells of b with a free (or unknown: outside the box, in no block) 6-neighbour: the nearest
 // occupied cell to any free cell is one of these, so they are the only sites the transform needs.
 std::array<std::uint64_t, SparseMap::kBlock> SparseMap::boundary(const Block& b) const {
@@ -206,6 +292,9 @@ void SparseMap::update_clearance() {
     if (std::any_of(s.bits.begin(), s.bits.end(), [](std::uint64_t w) { return w != 0; })) sites.push_back(s);
   }
   dirty_.clear();
+  for (const CellBox& solid : solids_) fold_solid(solid);
+  solids_.clear();
+  solids_.shrink_to_fit();
   if (!sites.empty()) transform(sites);
   scratch_.clear();
   scratch_.shrink_to_fit();
@@ -348,15 +437,11 @@ void SparseMap::transform_window(const CellBox& window, std::span<const Sites> s
         if (!near) continue;
         Block& b = block_at({bx, by, bz});
         if (std::all_of(b.bits.begin(), b.bits.end(), [](std::uint64_t w) { return w == kAll; })) continue;
-        if (!b.field) {
-          b.field = std::make_unique<Field>();
-          b.field->fill(cap2_);
-          ++field_blocks_;
-        }
+        std::uint16_t* field = field_of(b);
         for (int z = a.z(); z <= c.z(); ++z)
           for (int y = a.y(); y <= c.y(); ++y) {
             const std::size_t base = at(origin.x() + a.x() - window.min.x(), origin.y() + y - window.min.y(), origin.z() + z - window.min.z());
-            std::uint16_t* cells = &(*b.field)[static_cast<std::size_t>((z << 6) | (y << 3) | a.x())];
+            std::uint16_t* cells = field + ((z << 6) | (y << 3) | a.x());
             for (int x = 0; x <= c.x() - a.x(); ++x) {
               const std::uint32_t d2 = scratch_[base + static_cast<std::size_t>(x)];
               if (d2 < cells[x]) cells[x] = static_cast<std::uint16_t>(d2);

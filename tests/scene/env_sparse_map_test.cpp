@@ -36,19 +36,25 @@ Eigen::Vector3i random_cell(std::mt19937& rng, const CellBox& box, int beyond) {
   return {x(rng), y(rng), z(rng)};
 }
 
-// A random world: boxes of every size up to a third of the world (some reaching outside it) and single
-// cells, added in `batches` batches with a clearance update after each.
-void fill_randomly(SparseMap& map, Reference& ref, std::mt19937& rng, int batches) {
+// A random world: boxes of every size up to a third of the world (some reaching outside it; half of them
+// solid, whose field is computed in closed form) and single cells, added in `batches` batches with a
+// clearance update after each. `inside` keeps every cell in ref.box, for a map whose box is larger.
+void fill_randomly(SparseMap& map, Reference& ref, std::mt19937& rng, int batches, bool inside = false) {
   std::uniform_int_distribution<int> size(0, (ref.box.max - ref.box.min).maxCoeff() / 3), count(1, 4);
+  const int beyond = inside ? 0 : 3;
   for (int b = 0; b < batches; ++b) {
     for (int i = count(rng); i > 0; --i) {
-      const Eigen::Vector3i lo = random_cell(rng, ref.box, 3);
-      const CellBox box{lo, lo + Eigen::Vector3i(size(rng), size(rng), size(rng))};
-      map.add(box);
+      const Eigen::Vector3i lo = random_cell(rng, ref.box, beyond);
+      CellBox box{lo, lo + Eigen::Vector3i(size(rng), size(rng), size(rng))};
+      if (inside) box = box.intersected(ref.box);
+      if (rng() % 2 == 0)
+        map.add(box);
+      else
+        map.add_solid(box);
       ref.add(box);
     }
     std::vector<Eigen::Vector3i> singles;
-    for (int i = count(rng) * 3; i > 0; --i) singles.push_back(random_cell(rng, ref.box, 2));
+    for (int i = count(rng) * 3; i > 0; --i) singles.push_back(random_cell(rng, ref.box, inside ? 0 : 2));
     map.add(singles);
     for (const auto& c : singles) ref.add(c);
     map.update_clearance();
@@ -78,6 +84,50 @@ TEST(SparseMap, ClearanceIsExactUnderTheCapOnRandomWorlds) {
     fill_randomly(map, ref, rng, 1);
     SCOPED_TRACE(seed);
     expect_equal_everywhere(map, ref);
+  }
+}
+
+TEST(SparseMap, SolidBoxesInClosedFormEqualTheTransformOfTheirCells) {
+  // Overlapping solids, solids touching cells added one by one, and solids beside the box's faces, each
+  // against the same cells added as plain cells (the transform's result).
+  for (unsigned seed = 20; seed <= 25; ++seed) {
+    std::mt19937 rng(seed);
+    const CellBox box{Eigen::Vector3i(-13, 0, -9), Eigen::Vector3i(30, 27, 22)};
+    const int cap = 3 + static_cast<int>(seed % 9);
+    SparseMap solid(box, cap), plain(box, cap);
+    std::uniform_int_distribution<int> size(0, 14);
+    for (int i = 0; i < 6; ++i) {
+      const Eigen::Vector3i lo = random_cell(rng, box, 4);
+      const CellBox b{lo, lo + Eigen::Vector3i(size(rng), size(rng), size(rng))};
+      EXPECT_EQ(solid.add_solid(b), plain.add(b));
+    }
+    const Eigen::Vector3i single = random_cell(rng, box, 0);
+    solid.add(single);
+    plain.add(single);
+    solid.update_clearance();
+    plain.update_clearance();
+    ASSERT_EQ(solid.occupied_count(), plain.occupied_count());
+    for (int z = box.min.z(); z <= box.max.z(); ++z)
+      for (int y = box.min.y(); y <= box.max.y(); ++y)
+        for (int x = box.min.x(); x <= box.max.x(); ++x) {
+          const Eigen::Vector3i c(x, y, z);
+          ASSERT_EQ(solid.squared(c), plain.squared(c)) << "seed " << seed << " at " << c.transpose();
+        }
+  }
+}
+
+TEST(SparseMap, AHugeBoxIsHashedAndAgreesWithTheReference) {
+  // 2^24 cells wide: a dense block index would be 4 bytes a block of 8^3 cells over 2e12 blocks.
+  const CellBox huge{Eigen::Vector3i(-(1 << 23), -(1 << 23), -100), Eigen::Vector3i((1 << 23) - 1, (1 << 23) - 1, 400)};
+  for (unsigned seed = 30; seed <= 32; ++seed) {
+    std::mt19937 rng(seed);
+    const Eigen::Vector3i lo(1 << 22, -77, 3);
+    Reference ref{{lo, lo + Eigen::Vector3i(40, 33, 29)}, 6, {}};
+    SparseMap map(huge, ref.cap);
+    fill_randomly(map, ref, rng, 3, true);
+    SCOPED_TRACE(seed);
+    expect_equal_everywhere(map, ref);
+    EXPECT_LT(map.bytes(), 4'000'000u);
   }
 }
 

@@ -22,12 +22,18 @@ namespace slalom::scene {
 //
 // Cells are only ever added (the map only gains obstacles). add() marks cells; update_clearance() then
 // brings the field up to date for the whole batch at once, touching only the blocks within the cap of
-// what was added: an exact Felzenszwalb-Huttenlocher transform of the added blocks' boundary cells over
-// windows around them, folded in by minimum (the distance to a union is the minimum over its parts).
+// what was added, folded in by minimum (the distance to a union is the minimum over its parts): an exact
+// Felzenszwalb-Huttenlocher transform of the added blocks' boundary cells over windows around them, and
+// for the solid boxes of add_solid() their distance in closed form, which needs no transform at all.
+//
+// Blocks are found through a dense index of the box's blocks when that index is small (at most
+// kMaxDenseIndex entries, 16 MB: a 1 m world up to about 2.1e9 cells), as fast as a dense grid's
+// brick table, and through an open-addressing hash map otherwise, so a city costs its buildings.
 class SparseMap {
  public:
   static constexpr int kBlock = 8;
   static constexpr int kBlockCells = kBlock * kBlock * kBlock;
+  static constexpr std::size_t kMaxDenseIndex = std::size_t{1} << 22;
 
   SparseMap() = default;
   // cap_cells in [1, 255], so squared distances fit 16 bits. Throws std::invalid_argument for a box wider
@@ -39,6 +45,9 @@ class SparseMap {
   bool add(const Eigen::Vector3i& cell);
   std::size_t add(std::span<const Eigen::Vector3i> cells, std::vector<Eigen::Vector3i>* added = nullptr);
   std::size_t add(const CellBox& cells);
+  // The same cells as add(cells), for a box that is one solid obstacle: its field is computed in closed
+  // form (cost: the blocks of its shell), not by the transform (cost: windows over every nearby site).
+  std::size_t add_solid(const CellBox& cells);
   // Brings squared() up to date with every add() since the last call.
   void update_clearance();
 
@@ -104,10 +113,20 @@ class SparseMap {
     return (static_cast<std::uint64_t>(k.x()) << 42) | (static_cast<std::uint64_t>(k.y()) << 21) |
            static_cast<std::uint64_t>(k.z());
   }
+  std::size_t dense_slot(const Eigen::Vector3i& block) const {
+    const Eigen::Vector3i k = block - block_min_;
+    return (static_cast<std::size_t>(k.z()) * static_cast<std::size_t>(blocks_per_axis_.y()) + static_cast<std::size_t>(k.y())) *
+               static_cast<std::size_t>(blocks_per_axis_.x()) +
+           static_cast<std::size_t>(k.x());
+  }
   std::size_t slot_of(std::uint64_t key) const {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   const Block* find(const Eigen::Vector3i& cell) const {
+    if (!index_.empty()) {
+      const std::int32_t id = index_[dense_slot(Eigen::Vector3i(cell.x() >> 3, cell.y() >> 3, cell.z() >> 3))];
+      return id < 0 ? nullptr : &blocks_[static_cast<std::size_t>(id)];
+    }
     if (slots_.empty()) return nullptr;
     const std::uint64_t key = key_of_block(Eigen::Vector3i(cell.x() >> 3, cell.y() >> 3, cell.z() >> 3));
     for (std::size_t s = slot_of(key);; s = (s + 1) & (slots_.size() - 1)) {
@@ -121,16 +140,21 @@ class SparseMap {
   std::array<std::uint64_t, kBlock> boundary(const Block& b) const;
   void transform(std::span<Sites> sites);
   void transform_window(const CellBox& window, std::span<const Sites> sites);
+  void fold_solid(const CellBox& solid);
+  std::uint16_t* field_of(Block& b);  // created at the cap when absent
 
   CellBox box_;
   Eigen::Vector3i block_min_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i blocks_per_axis_ = Eigen::Vector3i::Zero();
   int cap_ = 1;
   std::uint16_t cap2_ = 1;
   std::size_t occupied_ = 0;
   std::size_t field_blocks_ = 0;
   int shift_ = 64;
-  std::vector<Slot> slots_;
+  std::vector<std::int32_t> index_;  // dense: block id per block of the box, -1 when absent; else empty
+  std::vector<Slot> slots_;          // the hash map when index_ is empty
   std::vector<Block> blocks_;
+  std::vector<CellBox> solids_;  // add_solid() boxes since update_clearance()
   std::vector<std::int32_t> dirty_;
   std::vector<std::uint32_t> scratch_;
 };
