@@ -389,7 +389,7 @@ MapFootprint estimate_map_footprint(const Course& course, const EnvironmentSetti
     f.blocks += static_cast<std::size_t>(n);
     f.field_blocks += static_cast<std::size_t>(n);
   }
-  f.bytes = f.blocks * SparseMap::bytes_per_block();
+  f.bytes = f.blocks * SparseMap::bytes_per_block() + SparseMap::index_bytes({cell_of(course.world.min, r), cell_of(course.world.max, r)});
   return f;
 }
 

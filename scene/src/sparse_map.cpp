@@ -81,8 +81,12 @@ SparseMap::SparseMap(const CellBox& box, int cap_cells)
   assert(cap_cells >= 1 && cap_cells <= 255 && !box.empty());
   if ((blocks_per_axis_.array() > kMaxBlocksPerAxis).any())
     throw std::invalid_argument("map: the world is more than 2^24 voxels wide on an axis at this resolution");
-  if (blocks_per_axis_.cast<double>().prod() <= static_cast<double>(kMaxDenseIndex))
-    index_.assign(static_cast<std::size_t>(blocks_per_axis_.cast<std::int64_t>().prod()), -1);
+  if (index_bytes(box) > 0) index_.assign(index_bytes(box) / sizeof(std::int32_t), -1);
+}
+
+std::size_t SparseMap::index_bytes(const CellBox& box) {
+  const Eigen::Vector3d blocks = (block_of(box.max) - block_of(box.min) + Eigen::Vector3i::Ones()).cast<double>();
+  return blocks.prod() <= static_cast<double>(kMaxDenseIndex) ? static_cast<std::size_t>(blocks.prod()) * sizeof(std::int32_t) : 0;
 }
 
 std::size_t SparseMap::bytes() const {

@@ -217,6 +217,19 @@ TEST(Environment, AWorldOfBillionsOfVoxelsCostsOnlyItsObstacles) {
   EXPECT_LT(env.footprint().bytes, 20'000'000u);  // the box and its 20 m shell, not the world
 }
 
+TEST(Environment, TheFootprintEstimateBoundsTheBuildWithItsBlockIndex) {
+  // One small box in the default course's 600 m world: the dense block index (140,625 blocks, 562 KB) is
+  // most of what the map costs, and validation's estimate must not leave it out.
+  Course c;
+  c.world = {Eigen::Vector3d::Zero(), Eigen::Vector3d(600, 600, 200)};
+  c.obstacles = {box({100, 100, 0}, {104, 104, 10})};
+  const Environment env(c, {});
+  const MapFootprint estimate = estimate_map_footprint(c), used = env.footprint();
+  EXPECT_GT(used.bytes, 562'000u);
+  EXPECT_GE(estimate.bytes, used.bytes);
+  EXPECT_LT(estimate.bytes, 2 * used.bytes);
+}
+
 TEST(Environment, MissingMeshNamesTheFile) {
   Course c = small_course();
   std::get<MeshShape>(c.obstacles.back().shape).file = "meshes/missing.obj";

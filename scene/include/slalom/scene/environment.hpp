@@ -42,7 +42,8 @@ struct MapFootprint {
 // An upper bound on what Environment(course, ..., settings) will allocate for the course's boxes and
 // spheres, from their bounds alone (nothing is voxelised): each obstacle's box grown by the clearance cap,
 // in 8^3 blocks, overlaps counted twice. Free space costs nothing, so a huge world with few obstacles is
-// cheap. Meshes and the `.bt` are not counted (their extent needs the file).
+// cheap (a world of at most 2^22 blocks adds its dense block index, <= 16 MB). Meshes and the `.bt` are
+// not counted (their extent needs the file).
 MapFootprint estimate_map_footprint(const Course& course, const EnvironmentSettings& settings = {});
 
 // The aircraft's map of a course: sparse block maps (sparse_map.hpp) of the known obstacles and the

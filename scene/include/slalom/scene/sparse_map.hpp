@@ -74,6 +74,8 @@ class SparseMap {
   std::size_t bytes() const;
   // At most what one block with a field costs, its share of the hash table included.
   static constexpr std::size_t bytes_per_block() { return sizeof(Block) + sizeof(Field) + 4 * sizeof(Slot); }
+  // What the dense block index of a map of this box costs: 0 when the box is hashed.
+  static std::size_t index_bytes(const CellBox& box);
 
   // Calls f(cell) for every occupied cell, block by block in the order blocks were created.
   template <class F>
