@@ -9,10 +9,13 @@ namespace slalom::scene {
 
 namespace {
 
-constexpr std::uint32_t kFar = std::numeric_limits<std::uint32_t>::max();
+// Squared distances in the transform's scratch are 16 bits (the cap is at most 255 cells, 255^2 < kFar):
+// half the memory traffic of 32, and a sensed balloon's window fits in the L2 cache.
+constexpr std::uint16_t kFar = std::numeric_limits<std::uint16_t>::max();
 constexpr int kMaxBlocksPerAxis = 1 << 21;  // the key packs 21 bits an axis
 // A window of the transform holds at most this many cells (16 MB of scratch); larger batches are split.
 constexpr double kMaxWindowCells = 1 << 22;
+constexpr std::size_t kKeptScratchCells = std::size_t{1} << 20;
 constexpr std::uint64_t kAll = ~std::uint64_t{0};
 constexpr std::uint64_t kColumn0 = 0x0101010101010101ull;  // x == 0 in every row of a slice
 constexpr std::uint64_t kColumn7 = kColumn0 << 7;
@@ -29,37 +32,60 @@ std::uint64_t slice_mask(int x0, int x1, int y0, int y1) {
   return m;
 }
 
-// One Felzenszwalb-Huttenlocher pass over a line: d[q] = min_p f[p] + (q - p)^2. Values >= far_from are
-// treated as absent (they cannot produce a result under the cap).
-void transform_line(const std::uint32_t* f, int n, std::uint32_t far_from, std::uint32_t* d, std::vector<int>& v,
-                    std::vector<double>& z) {
+// The lower envelope's breakpoints are fractions compared by cross-multiplication: no division in the
+// inner loop. A window's lines are at most kMaxLine long, so the products fit 64 bits.
+constexpr int kMaxLine = 1 << 20;
+struct Breakpoint {
+  std::int64_t num = 0, den = 1;  // den > 0
+};
+
+// The index range [lo, hi] of a line's entries under far_from; lo > hi when there is none.
+struct Span {
+  int lo = 0, hi = -1;
+  bool empty() const { return lo > hi; }
+};
+Span span_under(const std::uint16_t* d, Span within, std::uint32_t far_from) {
+  while (within.lo <= within.hi && d[within.lo] >= far_from) ++within.lo;
+  while (within.hi >= within.lo && d[within.hi] >= far_from) --within.hi;
+  return within;
+}
+
+// One Felzenszwalb-Huttenlocher pass over a line: d[q] = min_p f[p] + (q - p)^2, kFar where that is >=
+// far_from (f's values >= far_from are absent). A result under far_from = cap^2 lies within cap - 1 of an
+// entry under it, so only that span is computed and written; elsewhere d is left alone (the caller's
+// line is kFar there already). Returns the span written.
+Span transform_line(const std::uint16_t* f, int n, std::uint32_t far_from, int cap, std::uint16_t* d, std::vector<int>& v,
+                    std::vector<Breakpoint>& z) {
+  assert(n <= kMaxLine);
+  const Span present = span_under(f, {0, n - 1}, far_from);
+  if (present.empty()) return present;
+  const auto lift = [&](int q) { return static_cast<std::int64_t>(f[q]) + static_cast<std::int64_t>(q) * q; };
   int k = -1;
-  for (int q = 0; q < n; ++q) {
+  for (int q = present.lo; q <= present.hi; ++q) {
     if (f[q] >= far_from) continue;
-    const double fq = static_cast<double>(f[q]) + static_cast<double>(q) * q;
-    double s = -std::numeric_limits<double>::infinity();
+    const std::int64_t fq = lift(q);
+    Breakpoint s;
     while (k >= 0) {
       const int p = v[static_cast<std::size_t>(k)];
-      s = (fq - (static_cast<double>(f[p]) + static_cast<double>(p) * p)) / (2.0 * (q - p));
-      if (s > z[static_cast<std::size_t>(k)]) break;
+      s = {fq - lift(p), 2 * static_cast<std::int64_t>(q - p)};  // where p's and q's parabolas cross
+      if (k == 0) break;
+      const Breakpoint& zk = z[static_cast<std::size_t>(k)];
+      if (s.num * zk.den > zk.num * s.den) break;
       --k;
     }
     ++k;
     v[static_cast<std::size_t>(k)] = q;
-    z[static_cast<std::size_t>(k)] = k == 0 ? -std::numeric_limits<double>::infinity() : s;
-    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
+    z[static_cast<std::size_t>(k)] = s;
   }
-  if (k < 0) {
-    std::fill(d, d + n, kFar);
-    return;
-  }
+  const Span written{std::max(0, present.lo - (cap - 1)), std::min(n - 1, present.hi + (cap - 1))};
   int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[static_cast<std::size_t>(j) + 1] < q) ++j;
+  for (int q = written.lo; q <= written.hi; ++q) {
+    while (j < k && z[static_cast<std::size_t>(j) + 1].num < q * z[static_cast<std::size_t>(j) + 1].den) ++j;
     const std::int64_t dq = q - v[static_cast<std::size_t>(j)];
     const std::int64_t value = dq * dq + f[v[static_cast<std::size_t>(j)]];
-    d[q] = value >= far_from ? kFar : static_cast<std::uint32_t>(value);
+    d[q] = value >= far_from ? kFar : static_cast<std::uint16_t>(value);
   }
+  return written;
 }
 
 CellBox grown(const CellBox& b, int by) {
@@ -213,7 +239,7 @@ void SparseMap::fold_solid(const CellBox& solid) {
   const CellBox window = grown(solid, cap_ - 1).intersected(box_);
   const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
   const auto axis_table = [&](int axis, int origin, std::array<std::uint32_t, kBlock>& t) {
-    std::uint32_t least = kFar;
+    std::uint32_t least = std::numeric_limits<std::uint32_t>::max();
     for (int i = 0; i < kBlock; ++i) {
       const int c = origin + i;
       const int d = std::max({0, solid.min[axis] - c, c - solid.max[axis]});  // < cap + 8 in the window
@@ -300,8 +326,11 @@ void SparseMap::update_clearance() {
   solids_.clear();
   solids_.shrink_to_fit();
   if (!sites.empty()) transform(sites);
-  scratch_.clear();
-  scratch_.shrink_to_fit();
+  // A small scratch is kept for the next update (sensing in flight); a big one (a map's build) is not.
+  if (scratch_.capacity() > kKeptScratchCells) {
+    scratch_.clear();
+    scratch_.shrink_to_fit();
+  }
 }
 
 // Splits the blocks of sites until each window (their cell bounds grown by the cap) is small, or splitting
@@ -341,7 +370,8 @@ void SparseMap::transform(std::span<Sites> sites) {
     std::nth_element(sites.begin(), sites.begin() + static_cast<std::ptrdiff_t>(half), sites.end(),
                      [axis](const Sites& a, const Sites& b) { return a.block[axis] < b.block[axis]; });
     const std::span<Sites> left = sites.first(half), right = sites.subspan(half);
-    if (v > kMaxWindowCells || volume(window_of(left).second) + volume(window_of(right).second) < 0.8 * v) {
+    const bool too_long = (window.max - window.min).maxCoeff() >= kMaxLine;  // a thin world's long window
+    if (v > kMaxWindowCells || too_long || volume(window_of(left).second) + volume(window_of(right).second) < 0.8 * v) {
       transform(left);
       transform(right);
       return;
@@ -352,103 +382,88 @@ void SparseMap::transform(std::span<Sites> sites) {
 
 void SparseMap::transform_window(const CellBox& window, std::span<const Sites> sites) {
   const Eigen::Vector3i n = window.max - window.min + Eigen::Vector3i::Ones();
-  const auto at = [&](int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(y)) *
-               static_cast<std::size_t>(n.x()) +
-           static_cast<std::size_t>(x);
-  };
+  const auto nx = static_cast<std::size_t>(n.x()), ny = static_cast<std::size_t>(n.y()), nz = static_cast<std::size_t>(n.z());
+  const std::size_t slice = nx * ny;
+  const auto at = [&](std::size_t x, std::size_t y, std::size_t z) { return (z * ny + y) * nx + x; };
   scratch_.assign(static_cast<std::size_t>(n.prod()), kFar);
-  std::vector<std::uint8_t> row_has_site(static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(n.z()), 0);
+  std::vector<std::uint8_t> z_lines(ny * nx, 0);  // (j, i): the z line holds a site
   for (const Sites& s : sites)
     for (int z = 0; z < kBlock; ++z)
       for (std::uint64_t w = s.bits[static_cast<std::size_t>(z)]; w != 0; w &= w - 1) {
         const int i = std::countr_zero(w);
         const Eigen::Vector3i l = s.block * kBlock + Eigen::Vector3i(i & 7, i >> 3, z) - window.min;
-        scratch_[at(l.x(), l.y(), l.z())] = 0;
-        row_has_site[static_cast<std::size_t>(l.z()) * static_cast<std::size_t>(n.y()) + static_cast<std::size_t>(l.y())] = 1;
+        const auto x = static_cast<std::size_t>(l.x()), y = static_cast<std::size_t>(l.y());
+        scratch_[at(x, y, static_cast<std::size_t>(l.z()))] = 0;
+        z_lines[y * nx + x] = 1;
       }
 
-  // Three separable passes. Each pass works only on the lines that can hold a value under the cap, as
-  // the previous pass found them, and the z pass works on x-by-z tiles so it reads rows, not strides.
+  // Three separable passes, z, y, then x. Each works only on the lines that can hold a value under the
+  // cap, as the previous pass found them, and on the span of each line within the cap of its values. The
+  // later a pass, the more lines it has, so the last runs along rows, which are contiguous.
   const int longest = n.maxCoeff();
-  std::vector<std::uint32_t> in(static_cast<std::size_t>(longest)), out(static_cast<std::size_t>(longest));
+  std::vector<std::uint16_t> in(static_cast<std::size_t>(longest)), out(static_cast<std::size_t>(longest));
   std::vector<int> v(static_cast<std::size_t>(longest));
-  std::vector<double> zs(static_cast<std::size_t>(longest) + 1);
+  std::vector<Breakpoint> zs(static_cast<std::size_t>(longest) + 1);
   const std::uint32_t far_from = cap2_;
-  const auto nx = static_cast<std::size_t>(n.x()), ny = static_cast<std::size_t>(n.y()), nz = static_cast<std::size_t>(n.z());
-  // The index range of a line's values under the cap, or an empty range.
-  const auto reach = [&](const std::uint32_t* d, int length) {
-    int lo = 0, hi = length - 1;
-    while (lo < length && d[lo] >= far_from) ++lo;
-    while (hi >= lo && d[hi] >= far_from) --hi;
-    return std::pair{lo, hi};
+  // One strided line through the scratch: transformed, its written span stored back; returns its reach.
+  const auto strided_pass = [&](std::uint16_t* base, std::size_t stride, int length) {
+    for (std::size_t q = 0; q < static_cast<std::size_t>(length); ++q) in[q] = base[q * stride];
+    const Span written = transform_line(in.data(), length, far_from, cap_, out.data(), v, zs);
+    for (int q = written.lo; q <= written.hi; ++q) base[static_cast<std::size_t>(q) * stride] = out[static_cast<std::size_t>(q)];
+    return span_under(out.data(), written, far_from);
   };
-  std::vector<std::uint8_t> y_lines(nz * nx, 0);  // (k, i): the y line holds a value after the x pass
-  for (std::size_t k = 0; k < nz; ++k)
-    for (std::size_t j = 0; j < ny; ++j) {
-      if (!row_has_site[k * ny + j]) continue;
-      std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
-      std::copy(row, row + n.x(), in.begin());
-      transform_line(in.data(), n.x(), far_from, row, v, zs);
-      const auto [lo, hi] = reach(row, n.x());
-      for (int i = lo; i <= hi; ++i) y_lines[k * nx + static_cast<std::size_t>(i)] = 1;
+  std::vector<std::uint8_t> y_lines(nz * nx, 0);  // (k, i): the y line holds a value after the z pass
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (!z_lines[j * nx + i]) continue;
+      const Span reach = strided_pass(&scratch_[at(i, j, 0)], slice, n.z());
+      for (int k = reach.lo; k <= reach.hi; ++k) y_lines[static_cast<std::size_t>(k) * nx + i] = 1;
     }
-  std::vector<std::uint8_t> z_lines(ny * nx, 0);  // (j, i): the z line holds a value after the y pass
+  std::vector<std::uint8_t> x_lines(nz * ny, 0);  // (k, j): the row holds a value after the y pass
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t i = 0; i < nx; ++i) {
       if (!y_lines[k * nx + i]) continue;
-      std::uint32_t* base = &scratch_[at(static_cast<int>(i), 0, static_cast<int>(k))];
-      for (std::size_t j = 0; j < ny; ++j) in[j] = base[j * nx];
-      transform_line(in.data(), n.y(), far_from, out.data(), v, zs);
-      for (std::size_t j = 0; j < ny; ++j) base[j * nx] = out[j];
-      const auto [lo, hi] = reach(out.data(), n.y());
-      for (int j = lo; j <= hi; ++j) z_lines[static_cast<std::size_t>(j) * nx + i] = 1;
+      const Span reach = strided_pass(&scratch_[at(i, 0, k)], nx, n.y());
+      for (int j = reach.lo; j <= reach.hi; ++j) x_lines[k * ny + static_cast<std::size_t>(j)] = 1;
     }
-  std::vector<std::uint32_t> tile(nx * nz);
-  std::vector<std::size_t> columns;
-  for (std::size_t j = 0; j < ny; ++j) {
-    columns.clear();
-    for (std::size_t i = 0; i < nx; ++i)
-      if (z_lines[j * nx + i]) columns.push_back(i);
-    if (columns.empty()) continue;
-    for (std::size_t k = 0; k < nz; ++k) {
-      const std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
-      for (std::size_t c = 0; c < columns.size(); ++c) tile[c * nz + k] = row[columns[c]];
+  // Which blocks of the window end with a value under the cap: only they are folded in.
+  const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
+  const Eigen::Vector3i nb = hi - lo + Eigen::Vector3i::Ones();
+  std::vector<std::uint8_t> near(static_cast<std::size_t>(nb.prod()), 0);
+  const auto near_at = [&](int bx, int by, int bz) -> std::uint8_t& {
+    return near[(static_cast<std::size_t>(bz - lo.z()) * static_cast<std::size_t>(nb.y()) + static_cast<std::size_t>(by - lo.y())) *
+                    static_cast<std::size_t>(nb.x()) +
+                static_cast<std::size_t>(bx - lo.x())];
+  };
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j) {
+      if (!x_lines[k * ny + j]) continue;
+      std::uint16_t* row = &scratch_[at(0, j, k)];
+      std::copy(row, row + n.x(), in.begin());
+      const Span reach = span_under(row, transform_line(in.data(), n.x(), far_from, cap_, row, v, zs), far_from);
+      if (reach.empty()) continue;
+      const int by = (window.min.y() + static_cast<int>(j)) >> 3, bz = (window.min.z() + static_cast<int>(k)) >> 3;
+      for (int bx = (window.min.x() + reach.lo) >> 3; bx <= (window.min.x() + reach.hi) >> 3; ++bx) near_at(bx, by, bz) = 1;
     }
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      std::copy(&tile[c * nz], &tile[c * nz] + nz, in.begin());
-      transform_line(in.data(), n.z(), far_from, &tile[c * nz], v, zs);
-    }
-    for (std::size_t k = 0; k < nz; ++k) {
-      std::uint32_t* row = &scratch_[at(0, static_cast<int>(j), static_cast<int>(k))];
-      for (std::size_t c = 0; c < columns.size(); ++c) row[columns[c]] = tile[c * nz + k];
-    }
-  }
 
   // Fold in by minimum, block by block; blocks with nothing under the cap are not created.
-  const Eigen::Vector3i lo = block_of(window.min), hi = block_of(window.max);
   for (int bz = lo.z(); bz <= hi.z(); ++bz)
     for (int by = lo.y(); by <= hi.y(); ++by)
       for (int bx = lo.x(); bx <= hi.x(); ++bx) {
+        if (!near_at(bx, by, bz)) continue;
         const Eigen::Vector3i origin = Eigen::Vector3i(bx, by, bz) * kBlock;
         const Eigen::Vector3i a = (window.min - origin).cwiseMax(0), c = (window.max - origin).cwiseMin(kBlock - 1);
-        bool near = false;
-        for (int z = a.z(); z <= c.z() && !near; ++z)
-          for (int y = a.y(); y <= c.y() && !near; ++y) {
-            const std::size_t base = at(origin.x() + a.x() - window.min.x(), origin.y() + y - window.min.y(), origin.z() + z - window.min.z());
-            for (int x = 0; x <= c.x() - a.x(); ++x) near |= scratch_[base + static_cast<std::size_t>(x)] < far_from;
-          }
-        if (!near) continue;
         Block& b = block_at({bx, by, bz});
         if (std::all_of(b.bits.begin(), b.bits.end(), [](std::uint64_t w) { return w == kAll; })) continue;
         std::uint16_t* field = field_of(b);
         for (int z = a.z(); z <= c.z(); ++z)
           for (int y = a.y(); y <= c.y(); ++y) {
-            const std::size_t base = at(origin.x() + a.x() - window.min.x(), origin.y() + y - window.min.y(), origin.z() + z - window.min.z());
+            const std::size_t base = at(static_cast<std::size_t>(origin.x() + a.x() - window.min.x()),
+                                        static_cast<std::size_t>(origin.y() + y - window.min.y()),
+                                        static_cast<std::size_t>(origin.z() + z - window.min.z()));
             std::uint16_t* cells = field + ((z << 6) | (y << 3) | a.x());
             for (int x = 0; x <= c.x() - a.x(); ++x) {
-              const std::uint32_t d2 = scratch_[base + static_cast<std::size_t>(x)];
-              if (d2 < cells[x]) cells[x] = static_cast<std::uint16_t>(d2);
+              cells[x] = std::min(cells[x], scratch_[base + static_cast<std::size_t>(x)]);
             }
           }
       }

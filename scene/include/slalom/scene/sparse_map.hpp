@@ -158,7 +158,7 @@ class SparseMap {
   std::vector<Block> blocks_;
   std::vector<CellBox> solids_;  // add_solid() boxes since update_clearance()
   std::vector<std::int32_t> dirty_;
-  std::vector<std::uint32_t> scratch_;
+  std::vector<std::uint16_t> scratch_;
 };
 
 }  // namespace slalom::scene
