@@ -32,5 +32,8 @@ double mean(const std::vector<double>& v);
 double percentile(std::vector<double> v, double p);  // p in [0, 100]
 // Peak resident set size of this process so far, bytes (getrusage).
 std::size_t peak_rss_bytes();
+// User plus system CPU time of this process so far, milliseconds (getrusage): on the shared machine the
+// figure to compare, since wall time at a load of 10+ is several times an idle machine's.
+double process_cpu_ms();
 
 }  // namespace slalom::bench

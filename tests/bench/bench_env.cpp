@@ -11,8 +11,6 @@
 #include "slalom/scene/course_io.hpp"
 #include "slalom/scene/environment.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -33,13 +31,6 @@ constexpr int kRounds = 3;
 // The machine is shared (load averages of 10-15 on 2 cores are common), so wall time over-states what a
 // call costs: builds and updates report process CPU time beside wall time, and queries are timed in small
 // batches whose fastest decile is taken (a batch that was not preempted).
-double cpu_ms() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
-}
-
 struct Cost {
   double wall_ms = 1e300, cpu_ms = 1e300;  // best of kRounds
 };
@@ -48,9 +39,9 @@ template <class F>
 Cost cost_of(F&& f) {
   Cost c;
   for (int i = 0; i < kRounds; ++i) {
-    const double cpu0 = cpu_ms();
+    const double cpu0 = process_cpu_ms();
     c.wall_ms = std::min(c.wall_ms, time_ms(f));
-    c.cpu_ms = std::min(c.cpu_ms, cpu_ms() - cpu0);
+    c.cpu_ms = std::min(c.cpu_ms, process_cpu_ms() - cpu0);
   }
   return c;
 }
@@ -152,10 +143,10 @@ scene::Course random_boxes(int count, unsigned seed) {
 
 // One map build, timed once (the big cases take seconds; their process is theirs alone).
 int run_build_case(const std::string& name, const scene::Course& course, const EnvironmentSettings& settings, bool json) {
-  const double cpu0 = cpu_ms();
+  const double cpu0 = process_cpu_ms();
   std::optional<Environment> env;
   const double wall = time_ms([&] { env.emplace(course, std::filesystem::path{}, settings); });
-  const double cpu = cpu_ms() - cpu0;
+  const double cpu = process_cpu_ms() - cpu0;
   const scene::MapFootprint f = env->footprint();
   if (json)
     std::printf("{\"case\": \"%s\", \"obstacles\": %zu, \"world\": [%.0f, %.0f, %.0f], \"resolution\": 1.0, "
@@ -203,9 +194,9 @@ int run(std::span<const std::string_view> args, bool json) {
   Cost sense;
   for (int i = 0; i < kRounds; ++i) {
     Environment fresh(course, dir);
-    const double cpu0 = cpu_ms();
+    const double cpu0 = process_cpu_ms();
     sense.wall_ms = std::min(sense.wall_ms, time_ms([&] { fresh.sense(near, course.aircraft.sensor_range); }));
-    sense.cpu_ms = std::min(sense.cpu_ms, cpu_ms() - cpu0);
+    sense.cpu_ms = std::min(sense.cpu_ms, process_cpu_ms() - cpu0);
   }
   const Cost sense_nothing = cost_of([&] { env.sense({1, 1, 1}, 1.0); });
 
@@ -217,6 +208,9 @@ int run(std::span<const std::string_view> args, bool json) {
   const Environment geb(map, {}, fine);
   const QueryTimes gq = time_queries(geb, nullptr, n, 1.0, 0.2);  // indoors: 1 m moves, 0.2 m margin
 
+  // Peak RSS so far: the cases main's dense build also ran (default course and geb079 alone), for a
+  // like-for-like memory figure.
+  const double peak_rss_dense_cases_mb = static_cast<double>(peak_rss_bytes()) / 1e6;
   // geb079 placed in the default course: obstacles at 1 m, the map at its own 0.08 m.
   scene::Course placed = course;
   placed.octomap = scene::OctomapRef{(assets / "maps/geb079.bt").string(), Eigen::Vector3d(250, 300, 0.3), 30.0};
@@ -235,12 +229,12 @@ int run(std::span<const std::string_view> args, bool json) {
         "\"build\": %s, \"sense_balloon\": %s, \"sense_nothing_in_range\": %s, \"queries_ns\": %s}, "
         "\"map\": %s, \"geb079\": {\"resolution\": 0.08, \"voxels\": %zu, \"build\": %s, \"queries_ns\": %s}, "
         "\"default_with_geb079\": {\"map_resolution\": %.2f, \"build\": %s, \"map\": %s, \"queries_ns\": %s}, "
-        "\"peak_rss_mb\": %.0f}\n",
+        "\"peak_rss_mb_dense_cases\": %.0f, \"peak_rss_mb\": %.0f}\n",
         n, env.clearance_cap(), env.voxel_count(), cost_json(build_default).c_str(), cost_json(sense).c_str(),
         cost_json(sense_nothing).c_str(), queries_json(dq).c_str(), footprint_json(env.footprint()).c_str(),
         geb.voxel_count(), cost_json(build_geb).c_str(), queries_json(gq).c_str(), with_geb.finest_resolution(),
         cost_json(build_placed).c_str(), footprint_json(with_geb.footprint()).c_str(), queries_json(pq).c_str(),
-        static_cast<double>(peak_rss_bytes()) / 1e6);
+        peak_rss_dense_cases_mb, static_cast<double>(peak_rss_bytes()) / 1e6);
     return 0;
   }
   const auto table = [](const char* name, const QueryTimes& t) {

@@ -27,7 +27,9 @@ nlohmann::json fly(const std::string& name, const scene::Course& course, const f
   options.environment = environment;
   scene::CourseFlight flight;
   // Wall time of everything `slalom plan` does but writing files: primitives, map, global plan, flight.
+  const double cpu0 = process_cpu_ms();
   const double total_ms = time_ms([&] { flight = scene::fly_course(course, dir, options); });
+  const double total_cpu_ms = process_cpu_ms() - cpu0;
   const auto& r = flight.result;
   std::vector<double> replan_ms;
   for (const auto& e : r.events)
@@ -44,6 +46,7 @@ nlohmann::json fly(const std::string& name, const scene::Course& course, const f
       {"gates", course.gates.size()},
       {"replans", r.replans},
       {"plan_and_fly_ms", total_ms},
+      {"plan_and_fly_cpu_ms", total_cpu_ms},
       {"flight_time_s", r.trajectory.empty() ? 0.0 : r.trajectory.back().t},
       {"global_time_ms", r.global_time_ms},
       {"local_time_ms", r.local_time_ms},
