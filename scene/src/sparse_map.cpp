@@ -180,29 +180,15 @@ std::size_t SparseMap::add(std::span<const Eigen::Vector3i> cells, std::vector<E
   return n;
 }
 
-std::size_t SparseMap::add(const CellBox& cells) {
-  const CellBox clipped = cells.intersected(box_);
-  if (clipped.empty()) return 0;
-  const std::size_t before = occupied_;
-  const Eigen::Vector3i lo = block_of(clipped.min), hi = block_of(clipped.max);
-  for (int bz = lo.z(); bz <= hi.z(); ++bz)
-    for (int by = lo.y(); by <= hi.y(); ++by)
-      for (int bx = lo.x(); bx <= hi.x(); ++bx) {
-        const Eigen::Vector3i origin = Eigen::Vector3i(bx, by, bz) * kBlock;
-        const Eigen::Vector3i a = (clipped.min - origin).cwiseMax(0), c = (clipped.max - origin).cwiseMin(kBlock - 1);
-        const std::uint64_t mask = slice_mask(a.x(), c.x(), a.y(), c.y());
-        Block& b = block_at({bx, by, bz});
-        for (int z = a.z(); z <= c.z(); ++z) {
-          std::uint64_t& w = b.bits[static_cast<std::size_t>(z)];
-          occupied_ += static_cast<std::size_t>(std::popcount(mask & ~w));
-          w |= mask;
-        }
-        mark_dirty(b);
-      }
-  return occupied_ - before;
-}
+std::size_t SparseMap::add(const CellBox& cells) { return mark_box(cells, true); }
 
 std::size_t SparseMap::add_solid(const CellBox& cells) {
+  const std::size_t n = mark_box(cells, false);
+  if (const CellBox clipped = cells.intersected(box_); !clipped.empty()) solids_.push_back(clipped);
+  return n;
+}
+
+std::size_t SparseMap::mark_box(const CellBox& cells, bool dirty) {
   const CellBox clipped = cells.intersected(box_);
   if (clipped.empty()) return 0;
   const std::size_t before = occupied_;
@@ -219,8 +205,8 @@ std::size_t SparseMap::add_solid(const CellBox& cells) {
           occupied_ += static_cast<std::size_t>(std::popcount(mask & ~w));
           w |= mask;
         }
+        if (dirty) mark_dirty(b);
       }
-  solids_.push_back(clipped);
   return occupied_ - before;
 }
 

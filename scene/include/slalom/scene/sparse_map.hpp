@@ -139,6 +139,8 @@ class SparseMap {
   }
   Block& block_at(const Eigen::Vector3i& block);  // created when absent
   void mark_dirty(Block& b);
+  // Marks the cells of the box; dirty: their blocks go to the transform at the next update.
+  std::size_t mark_box(const CellBox& cells, bool dirty);
   std::array<std::uint64_t, kBlock> boundary(const Block& b) const;
   void transform(std::span<Sites> sites);
   void transform_window(const CellBox& window, std::span<const Sites> sites);
