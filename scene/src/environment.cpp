@@ -197,7 +197,7 @@ Environment::Environment(const Course& course, const std::filesystem::path& cour
     const Obstacle& o = course.obstacles[i];
     if (o.motion) continue;  // not in the map: the runtime senses and predicts it (moving_obstacle.hpp)
     if (const auto* b = std::get_if<BoxShape>(&o.shape); b != nullptr && o.known) {
-      map_.add(cells_overlapping(b->min, b->max, r));
+      map_.add_solid(cells_overlapping(b->min, b->max, r));
       continue;
     }
     std::vector<Eigen::Vector3i> cells = voxelize(o.shape, course_dir, r, box);
@@ -389,7 +389,7 @@ MapFootprint estimate_map_footprint(const Course& course, const EnvironmentSetti
     f.blocks += static_cast<std::size_t>(n);
     f.field_blocks += static_cast<std::size_t>(n);
   }
-  f.bytes = f.blocks * SparseMap::bytes_per_block();
+  f.bytes = f.blocks * SparseMap::bytes_per_block() + SparseMap::index_bytes({cell_of(course.world.min, r), cell_of(course.world.max, r)});
   return f;
 }
 
