@@ -117,15 +117,36 @@ constexpr double kSpanFt = 30.0;
 constexpr double kChordFt = 11.32;
 constexpr double kReferenceXcg = 0.35;
 
-double odd_in_beta(const std::array<Row, 7>& table, double alpha_deg, double beta_deg) {
-  const double magnitude_side = lookup(table, kAlpha, alpha_deg, kAbsBeta, std::abs(beta_deg));
+using AlphaPoint = AxisPoint;  // on kAlpha (12 breakpoints)
+
+AlphaPoint at_alpha(double alpha_deg) { return locate<12>(kAlpha, alpha_deg); }
+AxisPoint at_elevator(double elevator_deg) { return locate<5>(kElevator, elevator_deg); }
+AxisPoint at_abs_beta(double beta_deg) { return locate<7>(kAbsBeta, std::abs(beta_deg)); }
+AxisPoint at_beta(double beta_deg) { return locate<7>(kBeta, beta_deg); }
+
+double odd_in_beta(const std::array<Row, 7>& table, AlphaPoint alpha, AxisPoint abs_beta, double beta_deg) {
+  const double magnitude_side = lookup(table, alpha, abs_beta);
   return beta_deg < 0.0 ? -magnitude_side : magnitude_side;
 }
+
+double cz_at(AlphaPoint alpha, double beta_deg, double elevator_deg) {
+  const double beta_rad = beta_deg / 57.3;  // the book's constant
+  return lookup(kCz, alpha) * (1.0 - beta_rad * beta_rad) - 0.19 * (elevator_deg / 25.0);
+}
+
+DampingDerivatives damping_at(AlphaPoint alpha) {
+  std::array<double, 9> d{};
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = lookup(kDamping[i], alpha);
+  return {d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]};
+}
+
+// The pitch-rate term of the normal force: the chord over twice the airspeed times q.
+double pitch_rate_term(double vt_fps, double q) { return kChordFt * q * (0.5 / vt_fps); }
 
 }  // namespace
 
 double cx_table(double alpha_deg, double elevator_deg) {
-  return lookup(kCx, kAlpha, alpha_deg, kElevator, elevator_deg);
+  return lookup(kCx, at_alpha(alpha_deg), at_elevator(elevator_deg));
 }
 
 double cy_table(double beta_deg, double aileron_deg, double rudder_deg) {
@@ -133,45 +154,47 @@ double cy_table(double beta_deg, double aileron_deg, double rudder_deg) {
 }
 
 double cz_table(double alpha_deg, double beta_deg, double elevator_deg) {
-  const double beta_rad = beta_deg / 57.3;  // the book's constant
-  return lookup(kCz, kAlpha, alpha_deg) * (1.0 - beta_rad * beta_rad) - 0.19 * (elevator_deg / 25.0);
+  return cz_at(at_alpha(alpha_deg), beta_deg, elevator_deg);
 }
 
 double cm_table(double alpha_deg, double elevator_deg) {
-  return lookup(kCm, kAlpha, alpha_deg, kElevator, elevator_deg);
+  return lookup(kCm, at_alpha(alpha_deg), at_elevator(elevator_deg));
 }
 
-double cl_table(double alpha_deg, double beta_deg) { return odd_in_beta(kCl, alpha_deg, beta_deg); }
-double cn_table(double alpha_deg, double beta_deg) { return odd_in_beta(kCn, alpha_deg, beta_deg); }
-
-double dlda_table(double alpha_deg, double beta_deg) { return lookup(kDlda, kAlpha, alpha_deg, kBeta, beta_deg); }
-double dldr_table(double alpha_deg, double beta_deg) { return lookup(kDldr, kAlpha, alpha_deg, kBeta, beta_deg); }
-double dnda_table(double alpha_deg, double beta_deg) { return lookup(kDnda, kAlpha, alpha_deg, kBeta, beta_deg); }
-double dndr_table(double alpha_deg, double beta_deg) { return lookup(kDndr, kAlpha, alpha_deg, kBeta, beta_deg); }
-
-DampingDerivatives damping_table(double alpha_deg) {
-  std::array<double, 9> d{};
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = lookup(kDamping[i], kAlpha, alpha_deg);
-  return {d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]};
+double cl_table(double alpha_deg, double beta_deg) {
+  return odd_in_beta(kCl, at_alpha(alpha_deg), at_abs_beta(beta_deg), beta_deg);
 }
+double cn_table(double alpha_deg, double beta_deg) {
+  return odd_in_beta(kCn, at_alpha(alpha_deg), at_abs_beta(beta_deg), beta_deg);
+}
+
+double dlda_table(double alpha_deg, double beta_deg) { return lookup(kDlda, at_alpha(alpha_deg), at_beta(beta_deg)); }
+double dldr_table(double alpha_deg, double beta_deg) { return lookup(kDldr, at_alpha(alpha_deg), at_beta(beta_deg)); }
+double dnda_table(double alpha_deg, double beta_deg) { return lookup(kDnda, at_alpha(alpha_deg), at_beta(beta_deg)); }
+double dndr_table(double alpha_deg, double beta_deg) { return lookup(kDndr, at_alpha(alpha_deg), at_beta(beta_deg)); }
+
+DampingDerivatives damping_table(double alpha_deg) { return damping_at(at_alpha(alpha_deg)); }
 
 AeroCoefficients aero_coefficients(const AeroInput& in) {
+  // Each axis is located once for all the tables over it.
+  const AlphaPoint alpha = at_alpha(in.alpha_deg);
+  const AxisPoint elevator = at_elevator(in.elevator_deg), abs_beta = at_abs_beta(in.beta_deg),
+                  beta = at_beta(in.beta_deg);
   const double aileron = in.aileron_deg / 20.0;
   const double rudder = in.rudder_deg / 30.0;
   AeroCoefficients c;
-  c.cx = cx_table(in.alpha_deg, in.elevator_deg);
+  c.cx = lookup(kCx, alpha, elevator);
   c.cy = cy_table(in.beta_deg, in.aileron_deg, in.rudder_deg);
-  c.cz = cz_table(in.alpha_deg, in.beta_deg, in.elevator_deg);
-  c.cl = cl_table(in.alpha_deg, in.beta_deg) + dlda_table(in.alpha_deg, in.beta_deg) * aileron +
-         dldr_table(in.alpha_deg, in.beta_deg) * rudder;
-  c.cm = cm_table(in.alpha_deg, in.elevator_deg);
-  c.cn = cn_table(in.alpha_deg, in.beta_deg) + dnda_table(in.alpha_deg, in.beta_deg) * aileron +
-         dndr_table(in.alpha_deg, in.beta_deg) * rudder;
+  c.cz = cz_at(alpha, in.beta_deg, in.elevator_deg);
+  c.cl = odd_in_beta(kCl, alpha, abs_beta, in.beta_deg) + lookup(kDlda, alpha, beta) * aileron +
+         lookup(kDldr, alpha, beta) * rudder;
+  c.cm = lookup(kCm, alpha, elevator);
+  c.cn = odd_in_beta(kCn, alpha, abs_beta, in.beta_deg) + lookup(kDnda, alpha, beta) * aileron +
+         lookup(kDndr, alpha, beta) * rudder;
 
-  const DampingDerivatives d = damping_table(in.alpha_deg);
-  const double half_over_v = 0.5 / in.vt_fps;
-  const double cq = kChordFt * in.q * half_over_v;
-  const double b2v = kSpanFt * half_over_v;
+  const DampingDerivatives d = damping_at(alpha);
+  const double cq = pitch_rate_term(in.vt_fps, in.q);
+  const double b2v = kSpanFt * (0.5 / in.vt_fps);
   c.cx += cq * d.cxq;
   c.cy += b2v * (d.cyr * in.r + d.cyp * in.p);
   c.cz += cq * d.czq;
@@ -179,6 +202,11 @@ AeroCoefficients aero_coefficients(const AeroInput& in) {
   c.cm += cq * d.cmq + c.cz * (kReferenceXcg - in.xcg);
   c.cn += b2v * (d.cnr * in.r + d.cnp * in.p) - c.cy * (kReferenceXcg - in.xcg) * kChordFt / kSpanFt;
   return c;
+}
+
+double normal_force_coefficient(double vt_fps, double alpha_deg, double beta_deg, double q, double elevator_deg) {
+  const AlphaPoint alpha = at_alpha(alpha_deg);
+  return cz_at(alpha, beta_deg, elevator_deg) + pitch_rate_term(vt_fps, q) * lookup(kDamping[3], alpha);
 }
 
 }  // namespace slalom::planning::f16

@@ -24,25 +24,52 @@ constexpr double kXqr = kJz * (kJz - kJy) + kJxz * kJxz;
 constexpr double kZpq = (kJx - kJy) * kJx + kJxz * kJxz;
 constexpr double kYpr = kJz - kJx;
 
+// Body-axis velocity components from airspeed and flow angles (cb = cos(beta)).
+struct BodyVelocity {
+  double u, v, w;
+};
+BodyVelocity body_velocity(const StateVector& x, double cb) {
+  return {x[kVt] * std::cos(x[kAlpha]) * cb, x[kVt] * std::sin(x[kBeta]), x[kVt] * std::sin(x[kAlpha]) * cb};
+}
+
+// Sines and cosines of the Euler angles, each computed once per evaluation.
+struct EulerTrig {
+  double sph, cph, sth, cth, sps, cps;
+};
+EulerTrig euler_trig(const StateVector& x) {
+  return {std::sin(x[kPhi]), std::cos(x[kPhi]), std::sin(x[kTheta]), std::cos(x[kTheta]),
+          std::sin(x[kPsi]), std::cos(x[kPsi])};
+}
+
+Eigen::Vector3d to_navigation(const BodyVelocity& b, const EulerTrig& e) {
+  const double north = b.u * e.cth * e.cps + b.v * (e.sph * e.sth * e.cps - e.cph * e.sps) +
+                       b.w * (e.cph * e.sth * e.cps + e.sph * e.sps);
+  const double east = b.u * e.cth * e.sps + b.v * (e.sph * e.sth * e.sps + e.cph * e.cps) +
+                      b.w * (e.cph * e.sth * e.sps - e.sph * e.cps);
+  const double up = b.u * e.sth - b.v * e.sph * e.cth - b.w * e.cph * e.cth;
+  return {north, east, up};
+}
+
+double air_data_altitude(const StateVector& x, const Parameters& parameters) {
+  return parameters.air_data_altitude_ft.value_or(x[kAltitude]);
+}
+
 }  // namespace
 
 Eigen::Vector3d navigation_velocity(const StateVector& x) {
-  const double cb = std::cos(x[kBeta]);
-  const double u = x[kVt] * std::cos(x[kAlpha]) * cb;
-  const double v = x[kVt] * std::sin(x[kBeta]);
-  const double w = x[kVt] * std::sin(x[kAlpha]) * cb;
-  const double sph = std::sin(x[kPhi]), cph = std::cos(x[kPhi]);
-  const double sth = std::sin(x[kTheta]), cth = std::cos(x[kTheta]);
-  const double sps = std::sin(x[kPsi]), cps = std::cos(x[kPsi]);
-  const double north = u * cth * cps + v * (sph * sth * cps - cph * sps) + w * (cph * sth * cps + sph * sps);
-  const double east = u * cth * sps + v * (sph * sth * sps + cph * cps) + w * (cph * sth * sps - sph * cps);
-  const double up = u * sth - v * sph * cth - w * cph * cth;
-  return {north, east, up};
+  return to_navigation(body_velocity(x, std::cos(x[kBeta])), euler_trig(x));
+}
+
+double normal_load_factor(const StateVector& x, const Controls& u, const Parameters& parameters) {
+  const double vt = x[kVt];
+  const double qs = air_data(vt, air_data_altitude(x, parameters)).qbar_psf * kWingAreaFt2;
+  const double cz = normal_force_coefficient(vt, x[kAlpha] * kRadToDeg, x[kBeta] * kRadToDeg, x[kQ], u.elevator_deg);
+  return -(qs * cz / kMassSlug) / kGravityFps2;
 }
 
 Derivatives derivatives(const StateVector& x, const Controls& u, const Parameters& parameters) {
   const double vt = x[kVt];
-  const double altitude = parameters.air_data_altitude_ft.value_or(x[kAltitude]);
+  const double altitude = air_data_altitude(x, parameters);
   const AirData air = air_data(vt, altitude);
 
   Derivatives out;
@@ -55,11 +82,10 @@ Derivatives derivatives(const StateVector& x, const Controls& u, const Parameter
 
   const double p = x[kP], q = x[kQ], r = x[kR];
   const double cb = std::cos(x[kBeta]);
-  const double bu = vt * std::cos(x[kAlpha]) * cb;
-  const double bv = vt * std::sin(x[kBeta]);
-  const double bw = vt * std::sin(x[kAlpha]) * cb;
-  const double sth = std::sin(x[kTheta]), cth = std::cos(x[kTheta]);
-  const double sph = std::sin(x[kPhi]), cph = std::cos(x[kPhi]);
+  const BodyVelocity body = body_velocity(x, cb);
+  const double bu = body.u, bv = body.v, bw = body.w;
+  const EulerTrig e = euler_trig(x);
+  const double sth = e.sth, cth = e.cth, sph = e.sph, cph = e.cph;
   const double qs = air.qbar_psf * kWingAreaFt2;
   const double ay = qs * c.cy / kMassSlug;
   const double az = qs * c.cz / kMassSlug;
@@ -86,7 +112,7 @@ Derivatives derivatives(const StateVector& x, const Controls& u, const Parameter
   xd[kQ] = (kYpr * p * r - kJxz * (p * p - r * r) + pitch - r * kEngineMomentum) / kJy;
   xd[kR] = (kZpq * p * q - kXpq * q * r + kJxz * roll + kJx * (yaw + q * kEngineMomentum)) / kGamma;
 
-  const Eigen::Vector3d nav = navigation_velocity(x);
+  const Eigen::Vector3d nav = to_navigation(body, e);
   xd[kNorth] = nav.x();
   xd[kEast] = nav.y();
   xd[kAltitude] = nav.z();

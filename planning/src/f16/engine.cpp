@@ -67,12 +67,13 @@ double power_rate(double power, double commanded_power) {
 }
 
 double thrust_lbf(double power, double altitude_ft, double mach) {
-  const double military = lookup(kMilitary, kAltitudeAxis, altitude_ft, kMachAxis, mach);
+  const AxisPoint altitude = locate<6>(kAltitudeAxis, altitude_ft), speed = locate<6>(kMachAxis, mach);
+  const double military = lookup(kMilitary, altitude, speed);
   if (power < 50.0) {
-    const double idle = lookup(kIdle, kAltitudeAxis, altitude_ft, kMachAxis, mach);
+    const double idle = lookup(kIdle, altitude, speed);
     return idle + (military - idle) * power / 50.0;
   }
-  const double maximum = lookup(kMaximum, kAltitudeAxis, altitude_ft, kMachAxis, mach);
+  const double maximum = lookup(kMaximum, altitude, speed);
   return military + (maximum - military) * (power - 50.0) / 50.0;
 }
 

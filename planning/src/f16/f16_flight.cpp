@@ -50,7 +50,7 @@ AircraftState F16Flight::state() const {
 }
 
 double F16Flight::normal_load_factor() const {
-  return derivatives(x_, controls_, config_.parameters()).normal_load_factor;
+  return f16::normal_load_factor(x_, controls_, config_.parameters());
 }
 
 void F16Flight::advance(const GuidanceCommand& command, double dt) {
@@ -59,7 +59,7 @@ void F16Flight::advance(const GuidanceCommand& command, double dt) {
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / config_.integration_step - 1e-9)));
   const double h = dt / steps;
   for (int i = 0; i < steps; ++i) {
-    controls_ = autopilot_.update(x_, derivatives(x_, controls_, p).normal_load_factor, full_scale, h);
+    controls_ = autopilot_.update(x_, f16::normal_load_factor(x_, controls_, p), full_scale, h);
     // Classical RK4 with the controls held over the step.
     const StateVector k1 = derivatives(x_, controls_, p).xdot;
     const StateVector k2 = derivatives(x_ + 0.5 * h * k1, controls_, p).xdot;

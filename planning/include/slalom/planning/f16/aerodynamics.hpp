@@ -39,4 +39,8 @@ struct AeroInput {
 };
 AeroCoefficients aero_coefficients(const AeroInput& in);
 
+// Just aero_coefficients(in).cz for these inputs (the normal force, with its pitch-damping term): what
+// the normal load factor needs.
+double normal_force_coefficient(double vt_fps, double alpha_deg, double beta_deg, double q, double elevator_deg);
+
 }  // namespace slalom::planning::f16

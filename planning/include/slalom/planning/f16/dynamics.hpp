@@ -39,6 +39,8 @@ struct Derivatives {
 };
 
 Derivatives derivatives(const StateVector& x, const Controls& u, const Parameters& parameters);
+// derivatives(x, u, parameters).normal_load_factor, without the rest.
+double normal_load_factor(const StateVector& x, const Controls& u, const Parameters& parameters);
 
 // Velocity in the navigation frame (north, east, up), ft/s.
 Eigen::Vector3d navigation_velocity(const StateVector& x);
