@@ -27,6 +27,9 @@ double time_ms(F&& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU time of the calling thread, seconds: what a computation costs on a machine shared with others.
+double thread_cpu_s();
+
 double median(std::vector<double> v);
 double mean(const std::vector<double>& v);
 double percentile(std::vector<double> v, double p);  // p in [0, 100]

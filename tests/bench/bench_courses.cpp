@@ -38,12 +38,6 @@ struct Flown {
   bool time_limit() const { return reason == "time limit"; }
 };
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // The shortest Dubins-airplane length from the start through every gate's pose, at the model's limits.
 double reference_length(const scene::Course& course, const planning::AircraftLimits& limits) {
   constexpr double kDeg = std::numbers::pi / 180;

@@ -72,21 +72,25 @@ std::vector<LocalGoal> gate_poses(const SpaceQuery& space, const AircraftState& 
 
 struct Result {
   double time_ms_median = 0, time_ms_p95 = 0, expanded_mean = 0, success_rate = 0, length_ratio_to_reference = 0;
+  double cpu_ms_median = 0;  // the search thread's CPU time: comparable across loads
   double shot_rate = 0;  // found paths that end in an analytic shot
 };
 
 Result measure(const PrimitiveTable& table, const SpaceQuery& space, const AircraftModel& model,
-               const LocalSearchSettings& settings, const AircraftState& start, const std::vector<LocalGoal>& gs) {
+               const LocalSearchSettings& settings, const AircraftState& start, const std::vector<LocalGoal>& gs,
+               std::uint64_t max_expansions = kMaxExpansions) {
   const AircraftLimits limits = model.limits();
   LocalPlanner planner(table, space, model, settings);
-  std::vector<double> times, expanded, ratios;
+  std::vector<double> times, cpu_times, expanded, ratios;
   int found = 0, shots = 0;
   for (const LocalGoal& g : gs) {
     SearchStatus status{};
+    const double cpu0 = thread_cpu_s();
     times.push_back(time_ms([&] {
       planner.reset(start, g);
-      status = planner.run(StopCondition::after_expansions(kMaxExpansions));
+      status = planner.run(StopCondition::after_expansions(max_expansions));
     }));
+    cpu_times.push_back(1000.0 * (thread_cpu_s() - cpu0));
     expanded.push_back(static_cast<double>(planner.stats().expanded));
     if (status != SearchStatus::found) continue;
     ++found;
@@ -97,7 +101,7 @@ Result measure(const PrimitiveTable& table, const SpaceQuery& space, const Aircr
   std::sort(times.begin(), times.end());
   const double p95 = times[static_cast<std::size_t>(0.95 * static_cast<double>(times.size() - 1))];
   return {median(times), p95, mean(expanded), static_cast<double>(found) / static_cast<double>(gs.size()), mean(ratios),
-          found == 0 ? 0.0 : static_cast<double>(shots) / found};
+          median(cpu_times), found == 0 ? 0.0 : static_cast<double>(shots) / found};
 }
 
 std::string to_json(const Result& r) {
@@ -112,9 +116,10 @@ std::string to_json(const Result& r) {
 std::string gate_json(const Result& r) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "{\"time_ms_median\": %.3f, \"time_ms_p95\": %.3f, \"expanded_mean\": %.1f, \"success_rate\": %.3f, "
-                "\"shot_rate\": %.3f, \"length_ratio_to_reference\": %.3f}",
-                r.time_ms_median, r.time_ms_p95, r.expanded_mean, r.success_rate, r.shot_rate, r.length_ratio_to_reference);
+                "{\"time_ms_median\": %.3f, \"time_ms_p95\": %.3f, \"cpu_ms_median\": %.3f, \"expanded_mean\": %.1f, "
+                "\"success_rate\": %.3f, \"shot_rate\": %.3f, \"length_ratio_to_reference\": %.3f}",
+                r.time_ms_median, r.time_ms_p95, r.cpu_ms_median, r.expanded_mean, r.success_rate, r.shot_rate,
+                r.length_ratio_to_reference);
   return buf;
 }
 
@@ -129,7 +134,7 @@ std::string gate_poses_json(const PrimitiveTable& table, const SpaceQuery& space
   const auto run = [&](int interval) {
     LocalSearchSettings settings;
     settings.shot_interval = interval;
-    return measure(table, space, model, settings, start, gs);
+    return measure(table, space, model, settings, start, gs, kGateExpansions);
   };
   std::ostringstream out;
   out << "{\"primitives_only\": " << gate_json(run(0)) << ", \"shots\": " << gate_json(run(LocalSearchSettings{}.shot_interval));

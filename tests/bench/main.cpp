@@ -1,6 +1,7 @@
 #include "bench.hpp"
 
 #include <sys/resource.h>
+#include <ctime>
 
 #include <algorithm>
 #include <iostream>
@@ -39,6 +40,12 @@ std::size_t peak_rss_bytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+}
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace slalom::bench

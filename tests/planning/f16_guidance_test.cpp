@@ -1,6 +1,9 @@
+#include "slalom/planning/analytic_shot.hpp"
 #include "slalom/planning/f16/f16_aircraft_model.hpp"
 #include "slalom/planning/primitive_generator.hpp"
 #include "slalom/planning/waypoint_guidance.hpp"
+
+#include "global_test_world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -99,6 +102,30 @@ TEST(F16Guidance, PrimitivesKeepTheMeasuredLimits) {
   EXPECT_GE(min_v, 0.9 * std::min(envelope.pull_up_radius, envelope.push_over_radius));
   // mu_max is a steady bound; the pull-up to it overshoots by under a degree.
   EXPECT_LE(max_climb, limits.max_climb + 1.0 * std::numbers::pi / 180);
+}
+
+// A goal 10 m above pitched 17 degrees down (aimed at mu_max = -10): the shortest Dubins-airplane path
+// climbs through a turn at Rh,min and pushes over in its last arc. The F-16 at its bank limit has no
+// load factor left to push over with, and turns wide by metres; flown again on turns of 1.2 Rh,min with
+// a final run at the goal pose, it arrives (the 3 m ball, within 10 degrees of the clamped pose).
+TEST(F16Guidance, AShotThatMissesAtRhMinIsFlownAgainWiderAndArrives) {
+  const testing::BoxWorld space({-500, -500, -500}, {500, 500, 500});
+  const AircraftState start{Eigen::Vector3d(0, 0, 50), 0.0, 0.0, 0.0, 2.0, 0.0};
+  const double rh = prototype().limits().min_turn_radius;
+  constexpr double kDeg = std::numbers::pi / 180;
+  LocalGoal goal;
+  goal.pose = {Eigen::Vector3d(50.31, -67.35, 60.48), 13.0 * kDeg, -17.1 * kDeg};
+  const AnalyticShot shot = fly_analytic_shot(prototype(), start, goal, space, 1.0);
+  ASSERT_TRUE(shot.accepted());
+  EXPECT_NEAR(shot.path.horizontal.radius, 1.2 * rh, 1e-9);
+  const AircraftState& end = shot.end();
+  EXPECT_LE((end.position - goal.pose.position).norm(), goal.position_tolerance);
+  EXPECT_LE(std::abs(end.pitch - (-10.0 * kDeg)), goal.pitch_tolerance);
+  // Where the first path is followable it is kept: a level goal ahead is reached at Rh,min.
+  goal.pose = {Eigen::Vector3d(80, 30, 50), 20.0 * kDeg, 0.0};
+  const AnalyticShot direct = fly_analytic_shot(prototype(), start, goal, space, 1.0);
+  ASSERT_TRUE(direct.accepted());
+  EXPECT_NEAR(direct.path.horizontal.radius, rh, 1e-9);
 }
 
 }  // namespace

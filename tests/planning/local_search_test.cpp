@@ -296,12 +296,13 @@ TEST(AnalyticShot, ThroughAnObstacleIsRejected) {
 
 TEST(AnalyticShot, AFlightThatMissesTheGoalRegionIsRejected) {
   // A half turn at Rh,min straight into the goal: the follower's roll lag cuts inside the last arc, and
-  // a 0.2 m goal ball is not entered (checked here over every flown state).
+  // a 5 cm goal ball is not entered (checked here over every flown state), on the second, wider try
+  // either (a 0.2 m ball that one enters).
   const BoxWorld space({-200, -200, 0}, {200, 200, 100});
   const PointMassModel model(kLimits);
   LocalGoal goal;
   goal.pose = {{10, 40, 50}, std::numbers::pi, 0.0};
-  goal.position_tolerance = 0.2;
+  goal.position_tolerance = 0.05;
   const AnalyticShot shot = fly_analytic_shot(model, level_start(), goal, space, 1.0);
   EXPECT_EQ(shot.outcome, ShotOutcome::missed_goal);
   for (const AircraftState& s : shot.flown) EXPECT_FALSE(goal.contains({s.position, s.yaw, s.pitch}));

@@ -22,6 +22,10 @@ struct AnalyticShotSettings {
   double sample_step = 1.0;   // m between the points of the Dubins-airplane path the follower tracks
   double control_step = 0.1;  // s between guidance commands, as the runtime flies
   double check_every = 0.5;   // s of flight between collision-checked points (as the primitives' middle points)
+  double final_run_rh = 0.5;
+  double turn_radius_scale = 1.0;
+  double retry_turn_radius_scale = 0.0;
+  double retry_run_rh = 0.5;  // Rh,min of straight run at the goal pose before the goal
 };
 
 enum class ShotOutcome : std::uint8_t {
@@ -53,7 +57,9 @@ struct AnalyticShot {
 
 // Flies the Dubins-airplane path from `from` to `goal.pose` (its pitch, clamped to +-mu_max, matched
 // where the climb limit allows: VerticalProfile::match_pitch) with a clone of `model` following it; accepted at the first
-// control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`.
+// control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`. A flight
+// that misses the goal is flown once more on a wider path (turns at 1.2 Rh,min, a straight final run of
+// Rh,min / 2), which an aircraft that cannot turn and pitch at its limits together can follow.
 // Deterministic: the same inputs give the same shot.
 AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& from, const LocalGoal& goal,
                                const SpaceQuery& space, double margin, const AnalyticShotSettings& settings = {});
