@@ -47,6 +47,19 @@ Direction26 nearest_direction(const Eigen::Vector3d& v, const Eigen::Vector3d& c
   return best;
 }
 
+// Weighted A* (f = g + 1.1 h) on a leg steeper than mu_max, optimal A* on the others. A steep leg is
+// flown by helix moves, and its admissible estimate (the climb bound) is flat across every cell from
+// which the same number of layers remains: the search expands the whole plateau of equal-cost spirals
+// (issue 12's stress seed 144, a 158 m descent over 327 m for the F-16: 614 k expansions, 8 s). With
+// the weight it takes 20 k, and the path is at most 10 % (measured: 0-3 %) longer.
+constexpr double kSteepLegWeight = 1.1;
+
+SearchWeights leg_weights(const AircraftLimits& limits, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d d = to - from;
+  const bool steep = std::abs(d.z()) > std::tan(limits.max_climb) * d.head<2>().norm();
+  return {1.0, steep ? kSteepLegWeight : 1.0};
+}
+
 }  // namespace
 
 GlobalQuery global_query(const GlobalPlanRequest& request, const LatticeGeometry& geometry) {
@@ -177,7 +190,9 @@ GlobalPlanResult GlobalPlanner::plan(const GlobalPlanRequest& request, const Sto
   if (trace != nullptr || course.gate_count() < 2 || !course.gates_passable() || !course.start_valid()) {
     // One search over the whole course: what a recorded trace shows (the debugger steps the same).
     search_.set_trace(trace);
-    search_.reset(course);
+    const bool one_leg = course.gate_count() == 1;
+    search_.reset(course, one_leg ? leg_weights(request.limits, request.start.position, request.gates[0].position)
+                                  : SearchWeights{});
     search_.run(stop);
     r = global_plan_result(search_, course);
     if (search_.status() == SearchStatus::running) r.status = SearchStatus::stopped;
@@ -198,7 +213,8 @@ GlobalPlanResult GlobalPlanner::plan(const GlobalPlanRequest& request, const Sto
                               request.settings.helix_moves);
       StopCondition budget = stop;
       budget.max_expansions = stop.max_expansions - std::min(stop.max_expansions, r.stats.expanded);
-      search_.reset(leg);
+      const Eigen::Vector3d leg_start = k == 0 ? request.start.position : request.gates[k - 1].position;
+      search_.reset(leg, leg_weights(request.limits, leg_start, request.gates[k].position));
       search_.run(budget);
       GlobalPlanResult part = global_plan_result(search_, leg);
       if (search_.status() == SearchStatus::running) part.status = SearchStatus::stopped;
