@@ -43,17 +43,19 @@ void integrate(double& integral, double rate, double dt, double output, double l
   integral += rate * dt;
 }
 
+double bank_limit_of_tan(double tan_max_bank, double gamma) { return std::atan(tan_max_bank * std::cos(gamma)); }
+
 }  // namespace
 
 double bank_limit(const AutopilotLimits& limits, double gamma) {
-  return std::atan(std::tan(limits.max_bank) * std::cos(gamma));
+  return bank_limit_of_tan(std::tan(limits.max_bank), gamma);
 }
 
 double coordinated_yaw_rate(const StateVector& x) {
   return kGravityFps2 * std::sin(x[kPhi]) * std::cos(x[kTheta]) / x[kVt];
 }
 
-Autopilot::Autopilot(const AutopilotLimits& limits) : limits_(limits) {}
+Autopilot::Autopilot(const AutopilotLimits& limits) : limits_(limits), tan_max_bank_(std::tan(limits.max_bank)) {}
 
 void Autopilot::reset(const StateVector& trimmed, const Controls& trim_controls, double trim_load_factor) {
   load_reference_ = trim_load_factor;
@@ -81,7 +83,7 @@ Controls Autopilot::update(const StateVector& x, double normal_load_factor, cons
   // this never exceeds the level turn at the bank limit, g tan(max_bank) / V^2 (steady turns within the
   // bank limit are not affected; pull-ups while banked are).
   const double horizontal_bound =
-      std::tan(limits_.max_bank) * std::cos(gamma) * std::cos(gamma) / std::max(std::abs(std::sin(x[kPhi])), 1e-6);
+      tan_max_bank_ * std::cos(gamma) * std::cos(gamma) / std::max(std::abs(std::sin(x[kPhi])), 1e-6);
   const double lowest = std::max(limits_.min_load_factor, -horizontal_bound);
   const double highest = std::min(limits_.max_load_factor, horizontal_bound);
   const double load_command = std::clamp(
@@ -94,7 +96,7 @@ Controls Autopilot::update(const StateVector& x, double normal_load_factor, cons
   integrate(elevator_integral_deg_, -kLoadIntegral * load_error, dt, u.elevator_deg, kElevatorLimit);
 
   // Bank -> roll rate -> aileron (positive aileron rolls left).
-  const double max_bank = bank_limit(limits_, gamma);
+  const double max_bank = bank_limit_of_tan(tan_max_bank_, gamma);
   const double bank_command = std::clamp(command.bank, -max_bank, max_bank);
   const double roll_rate_command =
       std::clamp(kBankGain * (bank_command - x[kPhi]), -limits_.max_roll_rate, limits_.max_roll_rate);

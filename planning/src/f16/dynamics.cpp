@@ -54,6 +54,11 @@ double air_data_altitude(const StateVector& x, const Parameters& parameters) {
   return parameters.air_data_altitude_ft.value_or(x[kAltitude]);
 }
 
+AirData air_data_of(const StateVector& x, const Parameters& parameters) {
+  if (parameters.air && parameters.air_data_altitude_ft) return air_data(x[kVt], *parameters.air);
+  return air_data(x[kVt], air_data_altitude(x, parameters));
+}
+
 }  // namespace
 
 Eigen::Vector3d navigation_velocity(const StateVector& x) {
@@ -62,7 +67,7 @@ Eigen::Vector3d navigation_velocity(const StateVector& x) {
 
 double normal_load_factor(const StateVector& x, const Controls& u, const Parameters& parameters) {
   const double vt = x[kVt];
-  const double qs = air_data(vt, air_data_altitude(x, parameters)).qbar_psf * kWingAreaFt2;
+  const double qs = air_data_of(x, parameters).qbar_psf * kWingAreaFt2;
   const double cz = normal_force_coefficient(vt, x[kAlpha] * kRadToDeg, x[kBeta] * kRadToDeg, x[kQ], u.elevator_deg);
   return -(qs * cz / kMassSlug) / kGravityFps2;
 }
@@ -70,7 +75,7 @@ double normal_load_factor(const StateVector& x, const Controls& u, const Paramet
 Derivatives derivatives(const StateVector& x, const Controls& u, const Parameters& parameters) {
   const double vt = x[kVt];
   const double altitude = air_data_altitude(x, parameters);
-  const AirData air = air_data(vt, altitude);
+  const AirData air = air_data_of(x, parameters);
 
   Derivatives out;
   StateVector& xd = out.xdot;

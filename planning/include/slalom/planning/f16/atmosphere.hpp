@@ -11,4 +11,13 @@ struct AirData {
 };
 AirData air_data(double vt_fps, double altitude_ft);
 
+// What air_data() takes from the altitude, for evaluations that share one (the scaled F-16 flies in one
+// air mass: a power and a square root per model evaluation otherwise).
+struct AirMass {
+  double density_slug_ft3 = 0.0;
+  double speed_of_sound_fps = 0.0;
+};
+AirMass air_mass(double altitude_ft);
+AirData air_data(double vt_fps, const AirMass& air);  // == air_data(vt_fps, altitude) for its altitude
+
 }  // namespace slalom::planning::f16

@@ -46,6 +46,7 @@ class Autopilot {
 
  private:
   AutopilotLimits limits_;
+  double tan_max_bank_;  // of limits_.max_bank, read every step
   double load_reference_ = 1.0;
   double elevator_integral_deg_ = 0.0;
   double aileron_trim_deg_ = 0.0;  // proportional roll-rate loop about the trim aileron

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "slalom/planning/f16/atmosphere.hpp"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -26,6 +28,12 @@ struct Parameters {
   // When set, air data and thrust use this altitude instead of the altitude state: the scaled model
   // flies a course a few tens of metres high in one air mass (docs/f16-model.md).
   std::optional<double> air_data_altitude_ft;
+
+  // The air mass at air_data_altitude_ft, found once (with_air_data_altitude), not at each evaluation.
+  std::optional<AirMass> air;
+  static Parameters with_air_data_altitude(double xcg, double altitude_ft) {
+    return {xcg, altitude_ft, air_mass(altitude_ft)};
+  }
 };
 
 // Mass properties of the book's aircraft.

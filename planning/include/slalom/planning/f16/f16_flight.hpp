@@ -22,7 +22,7 @@ struct F16ModelConfig {
   // Full-scale feet (or ft/s) per model metre (or m/s).
   double feet_per_model_metre() const { return 1.0 / (length_scale * 0.3048); }
   // What the dynamics and the trim read: this c.g. and the one air-data altitude.
-  Parameters parameters() const { return {xcg, air_data_altitude_ft}; }
+  Parameters parameters() const { return Parameters::with_air_data_altitude(xcg, air_data_altitude_ft); }
 };
 
 // The full-scale F-16 under its autopilot, read and commanded in model (scaled, ENU) terms.
