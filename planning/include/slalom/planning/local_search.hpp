@@ -31,7 +31,7 @@ struct LocalSearchSettings {
   // Analytic expansion (analytic_shot.hpp): a shot to the goal pose from the root and from every
   // `shot_interval`-th expanded node after it that is nearer the goal (h below shot_progress times the
   // h of the last shot's start); 0: none. Needs the planner built with a model. A shot flies the model
-  // (the F-16's costs ~40 ms per 100 m), so shots from where one failed before are not repeated.
+  // (the F-16's costs ~2.5 ms of CPU per 100 m), so shots from where one failed before are not repeated.
   int shot_interval = 10;
   double shot_progress = 0.9;
 };
