@@ -92,7 +92,10 @@ TEST(RuntimeFlight, PassesGatesInOrderInsideAndAligned) {
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::PrimitivePlanner local(model);
-  FlightRuntime runtime(model, global, local);
+  // The stub plans with primitives only (no shots): within its reach, 100 m, not the default 200.
+  runtime::RuntimeSettings settings;
+  settings.gate_refine_distance = 100.0;
+  FlightRuntime runtime(model, global, local, settings);
   auto problem = problem_for(world, gates);
   runtime.reset(problem);
   const FlightStatus status = runtime.run();

@@ -38,7 +38,9 @@ struct RuntimeSettings {
   double control_step = 0.1;       // s between guidance commands and sensing
   double sample_period = 0.5;      // s between trajectory samples (course-format: at most 0.5 s)
   double clearance_margin = 2.0;   // m every planned point keeps from known obstacles
-  double gate_refine_distance = 100.0;  // m of path before a gate at which the local planner refines it
+  // m of path before a gate at which the local planner refines it: its shot is near the Dubins-airplane
+  // path, the lattice route ~13 % longer (200 m, not 100: stress length ratio median 1.127 -> 1.101)
+  double gate_refine_distance = 200.0;
   double subgoal_beyond = 40.0;    // m of free path past a blockage before the local subgoal (2 Rh,min)
   double emergency_period = 1.0;   // s between emergency-plan updates while nothing changes
   double traffic_drift = 0.1;      // m/s: how fast a moving obstacle's predicted position grows uncertain
