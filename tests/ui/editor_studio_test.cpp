@@ -50,11 +50,16 @@ void plan_and_wait(MainWindow& w) {
 }
 
 // The gate waypoints of a QGroundControl plan file (the exporter names them after the gates).
+// Gate waypoints in a QGC plan: the items with an acceptance radius (the gate's); start, turn and end
+// waypoints have none, and how many of those a flight needs depends on how straight it flew.
 int gates_in_plan_file(const QString& file) {
   QFile f(file);
   if (!f.open(QIODevice::ReadOnly)) return -1;
   const QJsonDocument plan = QJsonDocument::fromJson(f.readAll());
-  return static_cast<int>(plan.object()["mission"].toObject()["items"].toArray().size());
+  int gates = 0;
+  for (const QJsonValue& item : plan.object()["mission"].toObject()["items"].toArray())
+    gates += item.toObject()["params"].toArray()[1].toDouble() > 0.0 ? 1 : 0;
+  return gates;
 }
 
 // A course of `gates` gates in a row, saved as `file`.
@@ -84,11 +89,11 @@ TEST_F(StudioTest, ExportNeverWritesThePlanOfAnotherCourse) {
   ASSERT_TRUE(w.plan_worker().outcome().ok) << w.plan_worker().outcome().message;
   EXPECT_EQ(w.document_plan().state(), scene::PlanState::current);
   EXPECT_TRUE(action(w, "export_qgc-plan")->isEnabled());
-  const int six_gate_items = [&] {
+  const int six_gates = [&] {
     EXPECT_TRUE(w.export_mission(scene::ExportFormat::qgc_plan, path("default.plan")));
     return gates_in_plan_file(path("default.plan"));
   }();
-  ASSERT_GE(six_gate_items, 8);
+  ASSERT_EQ(six_gates, 6);
 
   ASSERT_TRUE(w.open_file(kTwoGates));
   write_course(path("seven.course.json"), 7);
@@ -126,7 +131,8 @@ TEST_F(StudioTest, AnEditMarksThePlanOutOfDateAndExportAsksFirst) {
   answers_->out_of_date = OutOfDateExportChoice::export_old_plan;
   EXPECT_TRUE(w.export_mission(scene::ExportFormat::qgc_plan, path("old.plan")));
   EXPECT_TRUE(w.statusBar()->currentMessage().contains("out-of-date")) << w.statusBar()->currentMessage().toStdString();
-  const int old_items = gates_in_plan_file(path("old.plan"));
+  const int old_gates = gates_in_plan_file(path("old.plan"));
+  EXPECT_EQ(old_gates, 3);
   // Plan again, then the export of the four-gate course.
   answers_->out_of_date = OutOfDateExportChoice::plan_again;
   EXPECT_FALSE(w.export_mission(scene::ExportFormat::qgc_plan, path("new.plan")));
@@ -134,7 +140,7 @@ TEST_F(StudioTest, AnEditMarksThePlanOutOfDateAndExportAsksFirst) {
   ASSERT_TRUE(test::wait_until([&] { return !w.plan_worker().running(); }, kFlightTimeoutMs));
   ASSERT_TRUE(w.plan_worker().outcome().ok) << w.plan_worker().outcome().message;
   ASSERT_TRUE(QFile::exists(path("new.plan")));
-  EXPECT_GT(gates_in_plan_file(path("new.plan")), old_items) << "one more gate waypoint";
+  EXPECT_EQ(gates_in_plan_file(path("new.plan")), old_gates + 1) << "one more gate waypoint";
   EXPECT_EQ(w.document_plan().state(), scene::PlanState::current);
 
   // Undoing the new gate makes the four-gate plan out of date in turn.

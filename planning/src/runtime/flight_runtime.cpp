@@ -293,6 +293,12 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   std::vector<int> tags(points.size(), -1);
   const double run = 0.5 * model_->limits().min_turn_radius;
   const bool to_gate = kind == PlanEvent::Kind::local_gate;
+  // A gate approach planned among traffic that the old path would have met is a detour for that traffic,
+  // though no blockage asked for it (the approach starts further out than the sensor's blockage check).
+  if (to_gate)
+    for (const std::size_t id : traffic_on_way_to_gate(goal))
+      for (TrafficEncounter& e : result_.traffic)
+        if (e.obstacle == id) ++e.detours;
   if (to_gate) {
     points.push_back(next_gate_ref().position);
     tags.push_back(static_cast<int>(f_.next_gate));
@@ -310,6 +316,38 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
     f_.gate.approach = shot ? GateApproach::shot : GateApproach::refined;
   }
   return true;
+}
+
+std::vector<std::size_t> FlightRuntime::traffic_on_way_to_gate(const LocalGoal& goal) const {
+  // Two ways the aircraft would have flown without the traffic: the path up to the gate, and the direct
+  // Dubins-airplane curve to the approach's goal (the shot a search tries first). Each is timed at the
+  // cruise speed, an estimate of the follower's timing, and held against the predictions with the margin
+  // the local plans keep.
+  std::vector<std::size_t> met;
+  if (f_.traffic.empty() || !f_.follower) return met;
+  const double near = plan_margin();
+  const double speed = model_->limits().speed;
+  const double now = model_->state().time;
+  const auto check = [&](const Eigen::Vector3d& p, double arc) {
+    const double t = now + arc / speed;
+    if (f_.traffic.clearance(p, t) >= near) return;
+    if (const auto id = f_.traffic.nearest_id(p, t); id && std::find(met.begin(), met.end(), *id) == met.end()) met.push_back(*id);
+  };
+  constexpr double kStep = 2.0;
+  const double s0 = f_.follower->progress();
+  const double end = next_gate_arc().value_or(f_.path_arc.back());
+  for (double s = s0; s <= end; s += kStep) check(f_.follower->point_at(s), s - s0);
+  const AircraftState& from = model_->state();
+  const DubinsAirplanePath direct =
+      dubins_airplane_path({from.position, from.yaw, from.pitch}, goal.pose, model_->limits(), VerticalProfile::match_pitch);
+  double arc = 0.0;
+  Eigen::Vector3d previous = from.position;
+  for (const Pose& p : direct.sample(kStep)) {
+    arc += (p.position - previous).norm();
+    previous = p.position;
+    check(p.position, arc);
+  }
+  return met;
 }
 
 std::optional<FlightRuntime::Blockage> FlightRuntime::predicted_trouble() {

@@ -228,6 +228,9 @@ class FlightRuntime {
   void record_sample();
   void finish(FlightStatus status, std::string reason = {});
   std::optional<double> next_gate_arc() const;
+  // The moving obstacles (MovingObstacle::id) whose predictions the way to the next gate, as it would be
+  // flown without them, comes too close to.
+  std::vector<std::size_t> traffic_on_way_to_gate(const LocalGoal& goal) const;
 
   std::unique_ptr<AircraftModel> model_;
   GlobalRoutePlanner* global_;
