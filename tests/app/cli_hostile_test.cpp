@@ -108,7 +108,9 @@ class CliHostile : public testing::Test {
       EXPECT_NE(t.result.output.find(named), std::string::npos) << command << ": expected '" << named << "'\n" << t.result.output;
       EXPECT_NE(t.result.output.find(fragment), std::string::npos) << command << ": expected '" << fragment << "'\n" << t.result.output;
       EXPECT_EQ(t.result.output.find("internal error"), std::string::npos) << command << "\n" << t.result.output;
-      EXPECT_LT(t.seconds, 5.0) << command;
+      // A guard against a hang, not a benchmark: within the budget's 20 s (the sanitizer build of the
+      // refusal of 100,000 obstacles took 7.8-8.5 s beside two other test processes on 2 cores).
+      EXPECT_LT(t.seconds, 20.0) << command;
       expect_no_outputs(command);
     }
   }

@@ -39,8 +39,10 @@ struct RuntimeSettings {
   double sample_period = 0.5;      // s between trajectory samples (course-format: at most 0.5 s)
   double clearance_margin = 2.0;   // m every planned point keeps from known obstacles
   // m of path before a gate at which the local planner refines it: its shot is near the Dubins-airplane
-  // path, the lattice route ~13 % longer (200 m, not 100: stress length ratio median 1.127 -> 1.101)
-  double gate_refine_distance = 200.0;
+  // path, the lattice route ~13 % longer. 200 m gave a stress length-ratio median of 1.101 (1.127 at 100)
+  // but made the default course's replan p99 64.7 ms of CPU instead of 1.5 (slalom-bench flight): the
+  // longer approaches meet more blockages and searches run to their budget.
+  double gate_refine_distance = 100.0;
   double subgoal_beyond = 40.0;    // m of free path past a blockage before the local subgoal (2 Rh,min)
   double emergency_period = 1.0;   // s between emergency-plan updates while nothing changes
   double traffic_drift = 0.1;      // m/s: how fast a moving obstacle's predicted position grows uncertain
