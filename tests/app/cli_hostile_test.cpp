@@ -426,7 +426,8 @@ TEST_F(CliHostile, CsvAndKmlQuoteWhatTheNamesHold) {
 TEST_F(CliHostile, ATimeLimitStopsTheRunNamingThePhase) {
   const std::string course_path = std::string(SLALOM_SOURCE_DIR) + "/assets/courses/default.course.json";
   plant_stale_outputs("plan");
-  const Timed t = run_cli("plan " + course_path + " --out " + (dir_ / "out").string() + " --time-limit 0.3");
+  // Flown by the F-16 (over a second of CPU): the point-mass model now plans and flies it in about 0.3 s.
+  const Timed t = run_cli("plan " + course_path + " --out " + (dir_ / "out").string() + " --aircraft-model f16 --time-limit 0.3");
   EXPECT_EQ(t.result.exit_code, 1) << t.result.output;
   EXPECT_NE(t.result.output.find("time limit of 0.3 s ran out while "), std::string::npos) << t.result.output;
   EXPECT_LT(t.seconds, 0.3 + 1.0 + 2.0);
@@ -458,7 +459,7 @@ TEST_F(CliHostile, RenderStopsAtItsBudgetNamingThePhase) {
     return run_cli("render " + course_path + " --out " + png.string() + " --size 160x100 " + budget);
   };
   const std::string course_path = std::string(SLALOM_SOURCE_DIR) + "/assets/courses/default.course.json";
-  const Timed slow = render(course_path, "--time-limit 0.3");
+  const Timed slow = render(course_path, "--aircraft-model f16 --time-limit 0.3");  // as in ATimeLimitStops...
   EXPECT_EQ(slow.result.exit_code, 1) << slow.result.output;
   EXPECT_NE(slow.result.output.find("slalom render: "), std::string::npos) << slow.result.output;
   EXPECT_NE(slow.result.output.find("time limit of 0.3 s ran out while "), std::string::npos) << slow.result.output;
