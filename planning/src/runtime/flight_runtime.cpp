@@ -293,13 +293,12 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   std::vector<int> tags(points.size(), -1);
   const double run = 0.5 * model_->limits().min_turn_radius;
   const bool to_gate = kind == PlanEvent::Kind::local_gate;
-  // A gate approach planned among traffic that the old path would have met is a detour for that traffic,
-  // though no blockage asked for it (the approach starts further out than the sensor's blockage check).
-  if (to_gate)
+  if (to_gate) {
+    // An approach planned round traffic that the old path or the direct curve would have met is a detour
+    // for that traffic, though no blockage asked for it (the search sees the predictions before it does).
     for (const std::size_t id : traffic_on_way_to_gate(goal))
       for (TrafficEncounter& e : result_.traffic)
         if (e.obstacle == id) ++e.detours;
-  if (to_gate) {
     points.push_back(next_gate_ref().position);
     tags.push_back(static_cast<int>(f_.next_gate));
   }
