@@ -9,6 +9,7 @@
 
 #include "slalom/planning/dubins_airplane.hpp"
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -32,7 +33,9 @@ struct Flown {
   double plan_fly_s = 0.0;      // wall
   double plan_fly_cpu_s = 0.0;  // this thread's CPU time: what the flight costs on a machine shared by others
   double length_ratio = 0.0;  // valid flights only
-  std::size_t refine_calls = 0, refine_found = 0;
+  std::size_t refine_calls = 0, refine_found = 0;  // the approach searches (local_gate)
+  std::size_t shot_calls = 0, shot_found = 0;      // the far shots tried before them (gate_shot)
+  std::map<std::string, std::size_t> approaches;    // how the path through each passed gate was made
   std::size_t replans = 0;
   bool valid() const { return violations.empty() && gates_passed == gates; }
   bool time_limit() const { return reason == "time limit"; }
@@ -66,10 +69,15 @@ Flown fly(std::uint32_t seed) {
   out.reason = r.reason;
   out.replans = r.replans;
   for (const auto& e : r.events) {
-    if (e.kind != planning::runtime::PlanEvent::Kind::local_gate) continue;
-    ++out.refine_calls;
-    out.refine_found += e.success ? 1 : 0;
+    if (e.kind == planning::runtime::PlanEvent::Kind::local_gate) {
+      ++out.refine_calls;
+      out.refine_found += e.success ? 1 : 0;
+    } else if (e.kind == planning::runtime::PlanEvent::Kind::gate_shot) {
+      ++out.shot_calls;
+      out.shot_found += e.success ? 1 : 0;
+    }
   }
+  for (const auto& g : r.gates_passed) ++out.approaches[planning::runtime::to_string(g.approach)];
   // The checker sees only the file's text.
   std::istringstream csv(scene::trajectory_csv(r));
   const auto samples = test::parse_trajectory(csv, "trajectory.csv");
@@ -82,13 +90,17 @@ Flown fly(std::uint32_t seed) {
 }
 
 nlohmann::json summary(const std::vector<const Flown*>& flights) {
-  std::size_t valid = 0, time_limit = 0, calls = 0, found = 0;
+  std::size_t valid = 0, time_limit = 0, calls = 0, found = 0, shots = 0, shots_found = 0;
   std::vector<double> ratios, seconds, cpu_seconds;
+  std::map<std::string, std::size_t> approaches;
   for (const Flown* f : flights) {
+    for (const auto& [how, n] : f->approaches) approaches[how] += n;
     valid += f->valid() ? 1 : 0;
     time_limit += f->time_limit() ? 1 : 0;
     calls += f->refine_calls;
     found += f->refine_found;
+    shots += f->shot_calls;
+    shots_found += f->shot_found;
     if (f->valid()) ratios.push_back(f->length_ratio);
     seconds.push_back(f->plan_fly_s);
     cpu_seconds.push_back(f->plan_fly_cpu_s);
@@ -100,6 +112,9 @@ nlohmann::json summary(const std::vector<const Flown*>& flights) {
       {"valid_fraction", static_cast<double>(valid) / n},
       {"gate_refinement_calls", calls},
       {"gate_refinement_success_rate", calls == 0 ? 1.0 : static_cast<double>(found) / static_cast<double>(calls)},
+      {"gate_shot_calls", shots},
+      {"gate_approaches", approaches},
+      {"gate_shot_success_rate", shots == 0 ? 1.0 : static_cast<double>(shots_found) / static_cast<double>(shots)},
       {"time_limit_flights", time_limit},
       {"length_ratio_median", median(ratios)},
       {"length_ratio_p95", percentile(ratios, 95)},
@@ -139,7 +154,8 @@ int run(std::span<const std::string_view> args, bool json) {
           // Progress on stderr, one line a flight (a long run stopped early still says what it flew).
           std::ostringstream line;
           line << "seed " << f.seed << " " << f.model << " " << (f.valid() ? "valid" : "INVALID") << " " << f.status
-                    << " refine " << f.refine_found << "/" << f.refine_calls << " ratio " << f.length_ratio << " wall "
+                    << " refine " << f.refine_found << "/" << f.refine_calls << " shot " << f.shot_found << "/"
+                    << f.shot_calls << " ratio " << f.length_ratio << " wall "
                     << f.plan_fly_s << " s cpu " << f.plan_fly_cpu_s << " s\n";
           std::cerr << line.str();
         }

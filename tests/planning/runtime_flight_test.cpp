@@ -92,9 +92,10 @@ TEST(RuntimeFlight, PassesGatesInOrderInsideAndAligned) {
   const PointMassModel model(kLimits);
   test::LegRoutePlanner global(kLimits);
   test::PrimitivePlanner local(model);
-  // The stub plans with primitives only (no shots): within its reach, 100 m, not the default 200.
+  // The stub plans with primitives only (no shots): within its reach, 100 m, and no far shot before it.
   runtime::RuntimeSettings settings;
   settings.gate_refine_distance = 100.0;
+  settings.gate_shot_distance = 0.0;
   FlightRuntime runtime(model, global, local, settings);
   auto problem = problem_for(world, gates);
   runtime.reset(problem);
@@ -261,7 +262,9 @@ TEST(RuntimeFlight, AGateTheRefinementCannotReachIsFlownByTheComeAround) {
   test::LegRoutePlanner global(kLimits);
   global.aim_off = {0, -30, 0};
   test::FailingLocalPlanner local;
-  FlightRuntime runtime(model, global, local);
+  runtime::RuntimeSettings settings;
+  settings.gate_shot_distance = 0.0;  // the far shot would get there first (next test)
+  FlightRuntime runtime(model, global, local, settings);
   auto problem = problem_for(world, gates);
   runtime.reset(problem);
   ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
@@ -276,6 +279,70 @@ TEST(RuntimeFlight, AGateTheRefinementCannotReachIsFlownByTheComeAround) {
     EXPECT_EQ(g.approach, runtime::GateApproach::come_around);
     EXPECT_EQ(g.misses, 0u);  // tried as soon as both refinements failed, before the route missed
   }
+}
+
+// The same route 30 m off the gates and a search that always fails: with the far shot (the default), each
+// approach is one analytic shot from gate_shot_distance out, flown and checked, and no search is asked.
+// A gate whose direct curve a known wall blocks falls back to the search nearer the gate.
+TEST(RuntimeFlight, TheApproachIsFirstTriedAsOneShotFromFurtherOut) {
+  ShapeWorld world;
+  world.boxes.push_back({{250, 40, 0}, {330, 120, 150}});
+  const std::vector<Gate> gates{{{300, 0, 60}, direction(0), 8}, {{450, 200, 70}, direction(120), 8}};
+  const PointMassModel model(kLimits);
+  test::LegRoutePlanner global(kLimits);
+  global.aim_off = {0, -30, 0};
+  test::FailingLocalPlanner local;
+  const runtime::RuntimeSettings settings;
+  ASSERT_EQ(settings.gate_shot_distance, 200.0);
+  FlightRuntime runtime(model, global, local, settings);
+  auto problem = problem_for(world, gates);
+  runtime.reset(problem);
+  ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
+  const RuntimeResult& r = runtime.result();
+  const FlightCheck c = check_flight(r, gates, problem.align_tolerance, world);
+  EXPECT_EQ(c.gates_in_order, (std::vector<std::size_t>{0, 1}));
+  EXPECT_GT(c.min_obstacle_distance, 0.0);
+  EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
+  EXPECT_LE(c.max_climb, kLimits.max_climb + 1e-6);
+  ASSERT_EQ(r.gates_passed.size(), 2u);
+  for (const auto& g : r.gates_passed) {
+    EXPECT_EQ(g.approach, runtime::GateApproach::shot);
+    EXPECT_LT(g.offset, 0.5 * gates[g.gate].radius);
+    EXPECT_EQ(g.misses, 0u);
+  }
+  std::vector<PlanEvent> shots;
+  for (const PlanEvent& e : r.events) {
+    EXPECT_NE(e.kind, PlanEvent::Kind::local_gate);
+    EXPECT_NE(e.kind, PlanEvent::Kind::come_around);
+    if (e.kind == PlanEvent::Kind::gate_shot) shots.push_back(e);
+  }
+  ASSERT_EQ(shots.size(), 2u);
+  for (std::size_t k = 0; k < shots.size(); ++k) {
+    EXPECT_TRUE(shots[k].success);
+    EXPECT_EQ(shots[k].gate, k);
+    // Tried at about 200 m: the aircraft flies 2 m/s, and the passage is 200 m of curve or a little more on.
+    EXPECT_GT(r.gates_passed[k].t - shots[k].t, 190.0 / kLimits.speed);
+  }
+
+  // A wall across the first leg's direct curve (near y = -8 at x = 160), clear of the route (y = -18.5
+  // there): that shot is turned down and the search (here failing) is asked, then the come-around.
+  ShapeWorld walled = world;
+  walled.boxes.push_back({{150, -12, 0}, {170, 8, 150}});
+  FlightRuntime second(model, global, local, settings);
+  auto walled_problem = problem_for(walled, gates);
+  second.reset(walled_problem);
+  ASSERT_EQ(second.run(), FlightStatus::ok) << second.result().reason;
+  const RuntimeResult& w = second.result();
+  ASSERT_EQ(w.gates_passed.size(), 2u);
+  EXPECT_EQ(w.gates_passed[0].approach, runtime::GateApproach::come_around);
+  EXPECT_EQ(w.gates_passed[1].approach, runtime::GateApproach::shot);
+  const auto failed_shot = std::find_if(w.events.begin(), w.events.end(), [](const PlanEvent& e) {
+    return e.kind == PlanEvent::Kind::gate_shot && e.gate == 0;
+  });
+  ASSERT_NE(failed_shot, w.events.end());
+  EXPECT_FALSE(failed_shot->success);
+  EXPECT_TRUE(std::any_of(failed_shot, w.events.end(), [](const PlanEvent& e) { return e.kind == PlanEvent::Kind::local_gate; }));
+  EXPECT_GT(check_flight(w, gates, walled_problem.align_tolerance, walled).min_obstacle_distance, 0.0);
 }
 
 // A gate pitched 80 degrees cannot be crossed within the 20-degree alignment by an aircraft that climbs

@@ -75,6 +75,7 @@ const char* to_string(PlanEvent::Kind kind) {
     case PlanEvent::Kind::global_initial: return "global_initial";
     case PlanEvent::Kind::local_detour: return "local_detour";
     case PlanEvent::Kind::local_gate: return "local_gate";
+    case PlanEvent::Kind::gate_shot: return "gate_shot";
     case PlanEvent::Kind::come_around: return "come_around";
     case PlanEvent::Kind::global_replan: return "global_replan";
     case PlanEvent::Kind::emergency: return "emergency";
@@ -261,6 +262,7 @@ bool FlightRuntime::plan_global(PlanEvent::Kind kind) {
   follow(std::move(route.points), std::move(tags));
   f_.mode = Mode::route;
   f_.gate.refinements = 0;
+  f_.gate.shot_tried = false;
   f_.gate.approach = GateApproach::route;
   return true;
 }
@@ -288,10 +290,6 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   result_.local_plans.push_back(std::move(plan));
   if (!usable) return false;
 
-  // The local path, a short run along the goal direction (for a gate: through its centre, the approach
-  // ends that run before it), then the old path beyond the goal.
-  std::vector<int> tags(points.size(), -1);
-  const double run = 0.5 * model_->limits().min_turn_radius;
   const bool to_gate = kind == PlanEvent::Kind::local_gate;
   if (to_gate) {
     // An approach planned round traffic that the old path or the direct curve would have met is a detour
@@ -299,6 +297,18 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
     for (const std::size_t id : traffic_on_way_to_gate(goal))
       for (TrafficEncounter& e : result_.traffic)
         if (e.obstacle == id) ++e.detours;
+  }
+  follow_local(std::move(points), to_gate, resume_arc, exit_direction);
+  if (to_gate) f_.gate.approach = shot ? GateApproach::shot : GateApproach::refined;
+  return true;
+}
+
+void FlightRuntime::follow_local(std::vector<Eigen::Vector3d> points, bool to_gate, double resume_arc,
+                                 const Eigen::Vector3d& exit_direction) {
+  // For a gate the approach ends the run before its centre, so the run passes through it.
+  std::vector<int> tags(points.size(), -1);
+  const double run = 0.5 * model_->limits().min_turn_radius;
+  if (to_gate) {
     points.push_back(next_gate_ref().position);
     tags.push_back(static_cast<int>(f_.next_gate));
   }
@@ -310,11 +320,7 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
     tags.push_back(f_.gate_tags[i] == static_cast<int>(f_.next_gate) && to_gate ? -1 : f_.gate_tags[i]);
   }
   follow(std::move(points), std::move(tags));
-  if (to_gate) {
-    f_.mode = Mode::approach;
-    f_.gate.approach = shot ? GateApproach::shot : GateApproach::refined;
-  }
-  return true;
+  if (to_gate) f_.mode = Mode::approach;
 }
 
 std::vector<std::size_t> FlightRuntime::traffic_on_way_to_gate(const LocalGoal& goal) const {
@@ -539,17 +545,49 @@ void FlightRuntime::refine_gate() {
   const auto gate_arc = next_gate_arc();
   if (!gate_arc) return;
   const bool missed = f_.gate.misses > 0;
-  const double distance =
-      settings_.gate_refine_distance * (f_.gate.refinements == 0 ? 1.0 : kSecondTry) * (missed ? 1.5 : 1.0);
   const Gate& gate = next_gate_ref();
   const LocalGoal goal = gate_goal(gate, 0.5);
   const AircraftState now = model_->state();
-  if (*gate_arc - f_.follower->progress() > distance &&
-      dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length > distance)
-    return;
+  const auto within = [&](double distance) {
+    return *gate_arc - f_.follower->progress() <= distance ||
+           dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length <= distance;
+  };
+  // After a miss the far shot, which is what the first pass flew or could not, is not tried again.
+  if (settings_.gate_shot_distance > 0 && !missed && !f_.gate.shot_tried && f_.gate.refinements == 0 &&
+      within(settings_.gate_shot_distance)) {
+    f_.gate.shot_tried = true;
+    if (shoot_gate(goal, *gate_arc)) return;
+  }
+  const double distance =
+      settings_.gate_refine_distance * (f_.gate.refinements == 0 ? 1.0 : kSecondTry) * (missed ? 1.5 : 1.0);
+  if (!within(distance)) return;
   ++f_.gate.refinements;
   if (plan_local(goal, PlanEvent::Kind::local_gate, *gate_arc, gate.normal, missed ? 4u : 1u)) return;
   if (f_.gate.refinements == kTries) come_around();
+}
+
+bool FlightRuntime::shoot_gate(const LocalGoal& goal, double gate_arc) {
+  const CallClock clock;
+  AnalyticShotSettings shot_settings;
+  shot_settings.control_step = settings_.control_step;
+  const AnalyticShot shot =
+      fly_analytic_shot(*model_, model_->state(), goal, known(), plan_margin(), shot_settings, &f_.traffic);
+  const bool ok = shot.accepted() && clear_of(f_.traffic, shot.flown, plan_margin());
+  if (!ok && !f_.traffic.empty()) {
+    // A shot turned down for the traffic alone leaves the aircraft on a way round it: a detour for the
+    // traffic the direct curve would have met.
+    const std::vector<std::size_t> met = traffic_on_way_to_gate(goal);
+    if (!met.empty() && fly_analytic_shot(*model_, model_->state(), goal, known(), plan_margin(), shot_settings).accepted())
+      for (const std::size_t id : met)
+        for (TrafficEncounter& e : result_.traffic)
+          if (e.obstacle == id) ++e.detours;
+  }
+  record_event(PlanEvent::Kind::gate_shot, ok, shot.flown.size(), clock.wall_ms(), clock.cpu_ms());
+  result_.local_time_ms += result_.events.back().time_ms;
+  if (!ok) return false;
+  follow_local(shot.points, true, gate_arc, next_gate_ref().normal);
+  f_.gate.approach = GateApproach::shot;
+  return true;
 }
 
 bool FlightRuntime::come_around() {

@@ -17,6 +17,7 @@ Eigen::Vector4f marker_colour(PlanEvent::Kind k) {
     case PlanEvent::Kind::global_initial: return {0.6f, 0.6f, 0.6f, 1.0f};
     case PlanEvent::Kind::local_detour: return {1.0f, 0.6f, 0.0f, 1.0f};  // an obstacle was sensed
     case PlanEvent::Kind::local_gate: return {0.3f, 0.8f, 1.0f, 1.0f};
+    case PlanEvent::Kind::gate_shot: return {0.3f, 1.0f, 0.7f, 1.0f};  // the approach as one shot, no search
     case PlanEvent::Kind::come_around: return {0.8f, 0.4f, 1.0f, 1.0f};  // a gate the refinement did not reach
     case PlanEvent::Kind::global_replan: return {1.0f, 1.0f, 0.0f, 1.0f};
     case PlanEvent::Kind::emergency: return {1.0f, 0.1f, 0.1f, 1.0f};

@@ -23,10 +23,6 @@ struct AnalyticShotSettings {
   double sample_step = 1.0;   // m between the points of the Dubins-airplane path the follower tracks
   double control_step = 0.1;  // s between guidance commands, as the runtime flies
   double check_every = 0.5;   // s of flight between collision-checked points (as the primitives' middle points)
-  double final_run_rh = 0.5;
-  double turn_radius_scale = 1.0;
-  double retry_turn_radius_scale = 0.0;
-  double retry_run_rh = 0.5;  // Rh,min of straight run at the goal pose before the goal
 };
 
 enum class ShotOutcome : std::uint8_t {

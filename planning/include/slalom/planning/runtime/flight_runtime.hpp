@@ -38,11 +38,13 @@ struct RuntimeSettings {
   double control_step = 0.1;       // s between guidance commands and sensing
   double sample_period = 0.5;      // s between trajectory samples (course-format: at most 0.5 s)
   double clearance_margin = 2.0;   // m every planned point keeps from known obstacles
-  // m of path before a gate at which the local planner refines it: its shot is near the Dubins-airplane
-  // path, the lattice route ~13 % longer. 200 m gave a stress length-ratio median of 1.101 (1.127 at 100)
-  // but made the default course's replan p99 64.7 ms of CPU instead of 1.5 (slalom-bench flight): the
-  // longer approaches meet more blockages and searches run to their budget.
-  double gate_refine_distance = 100.0;
+  // m before a gate (along the path or the direct curve) at which the approach is first tried as one
+  // analytic shot, without a search: the shot is near the Dubins-airplane path, the lattice route ~13 %
+  // longer. A search from that far (refinement from 200 m) gave the same lengths but made the default
+  // course's replan p99 64.7 ms of CPU instead of 1.5: far searches meet more blockages and run to their
+  // budget, where one shot is a few milliseconds whatever it meets. 0: no far shot.
+  double gate_shot_distance = 200.0;
+  double gate_refine_distance = 100.0;  // m before a gate at which the local search refines the approach
   double subgoal_beyond = 40.0;    // m of free path past a blockage before the local subgoal (2 Rh,min)
   double emergency_period = 1.0;   // s between emergency-plan updates while nothing changes
   double traffic_drift = 0.1;      // m/s: how fast a moving obstacle's predicted position grows uncertain
@@ -74,7 +76,8 @@ struct GatePassage {
 
 // One planning call of the flight.
 struct PlanEvent {
-  enum class Kind { global_initial, local_detour, local_gate, come_around, global_replan, emergency };
+  // gate_shot: the approach tried as one analytic shot from gate_shot_distance, before any search.
+  enum class Kind { global_initial, local_detour, local_gate, gate_shot, come_around, global_replan, emergency };
   Kind kind;
   double t;
   bool success;
@@ -145,6 +148,7 @@ class FlightRuntime {
   // The next gate's attempts; reset when it is passed.
   struct GateAttempt {
     int refinements = 0;   // refinement searches on the current path
+    bool shot_tried = false;  // the far shot on the current path
     std::size_t misses = 0;
     std::size_t replans = 0;  // global replans since the previous gate
     GateApproach approach = GateApproach::route;  // of the current path
@@ -213,6 +217,12 @@ class FlightRuntime {
   bool plan_detour(const Blockage& blocked);
   LocalGoal gate_goal(const Gate& gate, double before_rh) const;
   void refine_gate();
+  // The far shot to the gate's approach goal; true if it is followed.
+  bool shoot_gate(const LocalGoal& goal, double gate_arc);
+  // Follows `points` to a local goal, a short run along `exit_direction` (for a gate: through its centre),
+  // then the old path beyond `resume_arc`.
+  void follow_local(std::vector<Eigen::Vector3d> points, bool to_gate, double resume_arc,
+                    const Eigen::Vector3d& exit_direction);
   // Out along the gate axis and back in: a Dubins-airplane path to a pose on the axis before the gate,
   // flown by a copy of the model and checked (clear of known obstacles, passes the gate) before it is
   // followed. True if one is followed.
