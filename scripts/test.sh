@@ -13,12 +13,13 @@ cmake -S . -B build/test -G Ninja "${opt[@]}" >/dev/null
 cmake --build build/test -j "$jobs"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/test --output-on-failure -j "$jobs"
 
-# The sanitizer pass: -O1 (ASan's advice; builds faster), no ui/. It leaves out the suites that fly many
-# whole courses (the first pass flies them): memory errors show on the same code paths in the suites it keeps,
-# and with them this pass's tests took 9.4 min of a CI run (planning 566 s beside app 446 s).
+# The sanitizer pass: -O1 (ASan's advice; builds faster), no ui/, and of the CLI's tests only those that
+# feed it bad input (tests/CMakeLists.txt): memory errors show on the same code paths in planning's and
+# scene's own tests, and the course-flying CLI suites took half of this pass (9.4 min of a CI run when it
+# still flew the stress courses). It also leaves out one lattice test that checks A* against Dijkstra at
+# the F-16's thin layers (the first pass runs it; 16 s there).
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DSLALOM_WERROR=ON \
   -DSLALOM_BUILD_UI=OFF -DSLALOM_SANITIZE=ON >/dev/null
 cmake --build build/asan -j "$jobs"
-heavy='^(CliStressCourses|CliGeneratedCourses|CliSteepLegF16)\.|^GlobalSearch\.AStarMatchesDijkstraWithAShallowClimbLimit$'
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs" -E "$heavy"
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -E '^GlobalSearch\.AStarMatchesDijkstraWithAShallowClimbLimit$'

@@ -13,11 +13,28 @@ function(slalom_library_tests lib)
   if(NOT sources)
     return()
   endif()
+  if(lib STREQUAL "app" AND SLALOM_SANITIZE)
+    # Under the sanitizers, of the CLI's suites only those that feed it bad input: the others fly whole
+    # courses through the planning/ and scene/ code whose own tests run here too, and took half of this
+    # pass (CliCheck alone 103 s of its 331 s of tests; the CLI tests 168 s of its 694 s of compiling).
+    list(FILTER sources INCLUDE REGEX "/cli_(hostile|validate|help)_test\\.cpp$")
+  endif()
   set(target slalom_${lib}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
-  # GoogleTest and Eigen cost about 2.5 s of CPU each in every test file: parsed once per executable.
+  # GoogleTest and Eigen cost about 2.5 s of CPU each in every test file: parsed once per executable; so
+  # does the JSON library in the scene and CLI tests, where most files read a course or a report.
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense>)
+  if(lib STREQUAL "scene" OR lib STREQUAL "app")
+    target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp>)
+  endif()
+  if(SLALOM_SANITIZE)
+    # The test code itself without UBSan's checks on every pointer use (null, alignment, object-size,
+    # vptr), which took its compile time from ASan's alone to 1.7x (export_gltf_test.cpp: 15.9 s ASan,
+    # 26.6 s with all of UBSan, 16.8 s without those four). The library code under test keeps them all;
+    # ASan still reports a null dereference.
+    target_compile_options(${target} PRIVATE -fno-sanitize=vptr,alignment,null,object-size)
+  endif()
   if(lib STREQUAL "app")
     # The CLI tests' time is in the processes they start, not in their own code: -O1 compiles them in a
     # third less CPU than -O2.
