@@ -93,7 +93,7 @@ AnalyticShot fly_analytic_shot(const AircraftModel& model, const AircraftState& 
                                const TrafficPrediction* traffic) {
   assert(settings.sample_step > 0 && settings.control_step > 0 && settings.check_every >= settings.control_step);
   AnalyticShot shot = fly_shot(model, from, goal, space, margin, settings, traffic, kFirstShot);
-  if (shot.outcome != ShotOutcome::missed_goal) return shot;
+  if (shot.accepted() || (shot.outcome == ShotOutcome::blocked && !settings.wider_when_blocked)) return shot;
   return fly_shot(model, from, goal, space, margin, settings, traffic, kSecondShot);
 }
 

@@ -86,16 +86,20 @@ bool LocalProblem::clear_of_traffic(const PrimitivePlacement& place, const Motio
 
 bool LocalProblem::shot_due(const State& s) const {
   if (model_ == nullptr || settings_.shot_interval <= 0 || shot_) return false;
-  if (expansions_++ % static_cast<std::uint64_t>(settings_.shot_interval) != 0) return false;
+  const std::uint64_t n = expansions_++;
+  if (n % static_cast<std::uint64_t>(settings_.shot_interval) != 0) return false;
   const double h = heuristic(s);
-  if (shots_tried_ > 0 && h >= settings_.shot_progress * last_shot_h_) return false;
+  const bool first_wide = n >= settings_.wide_shots_after && n < settings_.wide_shots_after + settings_.shot_interval;
+  if (shots_tried_ > 0 && !first_wide && h >= settings_.shot_progress * last_shot_h_) return false;
   last_shot_h_ = h;
   return true;
 }
 
 const AnalyticShot* LocalProblem::try_shot(const AircraftState& from) const {
   ++shots_tried_;
-  AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin, {}, traffic_);
+  AnalyticShotSettings shot_settings;
+  shot_settings.wider_when_blocked = expansions_ > settings_.wide_shots_after;
+  AnalyticShot shot = fly_analytic_shot(*model_, from, goal_, *space_, settings_.margin, shot_settings, traffic_);
   if (!shot.accepted()) return nullptr;
   if (traffic_ != nullptr && !traffic_->empty())
     for (const AircraftState& x : shot.flown)

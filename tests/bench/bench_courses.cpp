@@ -54,7 +54,7 @@ double reference_length(const scene::Course& course, const planning::AircraftLim
   return length;
 }
 
-Flown fly(std::uint32_t seed) {
+Flown fly(std::uint32_t seed, double far_shot_m) {
   const scene::Course course = test::StressCourseGenerator(seed).make();
   Flown out;
   out.seed = seed;
@@ -62,7 +62,9 @@ Flown fly(std::uint32_t seed) {
   out.gates = course.gates.size();
   scene::CourseFlight flight;
   const double cpu0 = thread_cpu_s();
-  out.plan_fly_s = time_ms([&] { flight = scene::fly_course(course, "."); }) / 1000.0;
+  scene::FlightOptions options;
+  options.runtime.gate_shot_distance = far_shot_m;
+  out.plan_fly_s = time_ms([&] { flight = scene::fly_course(course, ".", options); }) / 1000.0;
   out.plan_fly_cpu_s = thread_cpu_s() - cpu0;
   const auto& r = flight.result;
   out.status = planning::runtime::to_string(r.status);
@@ -126,6 +128,8 @@ nlohmann::json summary(const std::vector<const Flown*>& flights) {
 }
 
 int run(std::span<const std::string_view> args, bool json) {
+  // The runtime's gate_shot_distance; --far-shot-m 0 flies the reference without far shots.
+  double far_shot_m = planning::runtime::RuntimeSettings{}.gate_shot_distance;
   std::uint32_t count = 200, first = 1;
   unsigned threads = 2;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
@@ -137,8 +141,9 @@ int run(std::span<const std::string_view> args, bool json) {
     if (args[i] == "--count") count = value;
     else if (args[i] == "--first") first = value;
     else if (args[i] == "--threads") threads = std::max(1u, value);
+    else if (args[i] == "--far-shot-m") far_shot_m = value;
     else {
-      std::cerr << "slalom-bench courses: unknown option " << args[i] << " (--count N, --first SEED, --threads N)\n";
+      std::cerr << "slalom-bench courses: unknown option " << args[i] << " (--count N, --first SEED, --threads N, --far-shot-m M)\n";
       return 2;
     }
   }
@@ -149,7 +154,7 @@ int run(std::span<const std::string_view> args, bool json) {
     for (unsigned t = 0; t < threads; ++t)
       workers.emplace_back([&] {
         for (std::uint32_t i = next++; i < count; i = next++) {
-          flown[i] = fly(first + i);
+          flown[i] = fly(first + i, far_shot_m);
           const Flown& f = flown[i];
           // Progress on stderr, one line a flight (a long run stopped early still says what it flew).
           std::ostringstream line;
@@ -176,6 +181,7 @@ int run(std::span<const std::string_view> args, bool json) {
   nlohmann::json out = summary(all);
   out["first_seed"] = first;
   out["threads"] = threads;
+  out["far_shot_m"] = far_shot_m;
   out["wall_s"] = wall_ms / 1000.0;
   out["point-mass"] = summary(point_mass);
   out["f16"] = summary(f16);

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <numbers>
 #include <optional>
@@ -129,8 +130,8 @@ std::string gate_json(const Result& r) {
 constexpr std::uint64_t kGateExpansions = 2500;
 
 std::string gate_poses_json(const PrimitiveTable& table, const SpaceQuery& space, const AircraftModel& model,
-                            const AircraftState& start, bool intervals) {
-  const auto gs = gate_poses(space, start, model.limits(), kGoals, 21);
+                            const AircraftState& start, bool intervals, std::uint64_t seed = 21) {
+  const auto gs = gate_poses(space, start, model.limits(), kGoals, seed);
   const auto run = [&](int interval) {
     LocalSearchSettings settings;
     settings.shot_interval = interval;
@@ -221,15 +222,24 @@ std::string model_fields(const PrimitiveTable& table, const AircraftModel& model
 int run(std::span<const std::string_view> args, bool json) {
   const AircraftLimits limits;
   if (!args.empty() && args[0] == "gate_poses") {
+    // --seed N: another set of 200 poses (21 is the one recorded; fresh seeds check what was tuned on it).
+    std::uint64_t seed = 21;
+    if (args.size() == 3 && args[1] == "--seed") {
+      seed = std::strtoull(std::string(args[2]).c_str(), nullptr, 10);
+    } else if (args.size() != 1) {
+      std::cerr << "slalom-bench local gate_poses [--seed N]\n";
+      return 2;
+    }
     const PointMassModel model(limits);
     const f16::F16AircraftModel f16_model(f16::F16ModelConfig{}, limits.speed);
     const scene::AnalyticSpace free_space(scene::WorldBounds{{-500, -500, -450}, {500, 500, 550}});
     const scene::AnalyticSpace field = obstacle_field();
     const PrimitiveTable table = generate_primitives(model), f16_table = generate_primitives(f16_model);
-    std::cout << "{\"gate_poses\": " << gate_poses_json(table, free_space, model, level_start(50), false)
-              << ", \"gate_poses_obstacles\": " << gate_poses_json(table, field, model, level_start(50), true)
-              << ", \"f16\": {\"gate_poses\": " << gate_poses_json(f16_table, free_space, f16_model, level_start(50), false)
-              << ", \"gate_poses_obstacles\": " << gate_poses_json(f16_table, field, f16_model, level_start(50), false)
+    std::cout << "{\"seed\": " << seed
+              << ", \"gate_poses\": " << gate_poses_json(table, free_space, model, level_start(50), false, seed)
+              << ", \"gate_poses_obstacles\": " << gate_poses_json(table, field, model, level_start(50), true, seed)
+              << ", \"f16\": {\"gate_poses\": " << gate_poses_json(f16_table, free_space, f16_model, level_start(50), false, seed)
+              << ", \"gate_poses_obstacles\": " << gate_poses_json(f16_table, field, f16_model, level_start(50), false, seed)
               << "}}\n";
     return 0;
   }

@@ -23,6 +23,10 @@ struct AnalyticShotSettings {
   double sample_step = 1.0;   // m between the points of the Dubins-airplane path the follower tracks
   double control_step = 0.1;  // s between guidance commands, as the runtime flies
   double check_every = 0.5;   // s of flight between collision-checked points (as the primitives' middle points)
+  // The wider second try (below) also when the first path is blocked, not only when its flight missed: a
+  // path on wider turns passes some obstacles the first does not, but is longer where another shot, a
+  // few expansions on, would have got through the first way.
+  bool wider_when_blocked = false;
 };
 
 enum class ShotOutcome : std::uint8_t {
@@ -56,7 +60,8 @@ struct AnalyticShot {
 // where the climb limit allows: VerticalProfile::match_pitch) with a clone of `model` following it; accepted at the first
 // control step inside `goal`, every checked stretch of the flight keeping `margin` from `space`. A flight
 // that misses the goal is flown once more on a wider path (turns at 1.2 Rh,min, a straight final run of
-// Rh,min / 2), which an aircraft that cannot turn and pitch at its limits together can follow. With
+// Rh,min / 2), which an aircraft that cannot turn and pitch at its limits together can follow (and, with
+// `wider_when_blocked`, a shot whose first path is blocked). With
 // `traffic`, the curve's points (at their arc over the speed) and the flight's checked points (at their
 // times) also keep `margin` from the predicted moving obstacles: a shot through traffic is rejected
 // before it is flown, or as soon as the flight meets it. (The caller checks every flown state.)

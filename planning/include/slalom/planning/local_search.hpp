@@ -34,6 +34,10 @@ struct LocalSearchSettings {
   // (the F-16's costs ~2.5 ms of CPU per 100 m), so shots from where one failed before are not repeated.
   int shot_interval = 10;
   double shot_progress = 0.9;
+  // A search still without a path after this many expansions flies its blocked shots the wider way too
+  // (AnalyticShotSettings::wider_when_blocked), the next one due whatever the progress. Searches that
+  // find a path sooner (nearly all) keep the shorter shots.
+  std::uint64_t wide_shots_after = 250;
 };
 
 // A node of the motion tree: the aircraft state at the end of the primitive (or of the analytic shot)
