@@ -294,6 +294,46 @@ TEST(AnalyticShot, ThroughAnObstacleIsRejected) {
   EXPECT_TRUE(fly_analytic_shot(model, level_start(), goal, near, 0.5).accepted());
 }
 
+// A box on the first path's arc but clear of the wider second path's: blocked as asked by default, flown
+// the wider way and accepted with `wider_when_blocked` (what a search past wide_shots_after asks).
+TEST(AnalyticShot, ABlockedShotIsFlownWiderWhenAsked) {
+  const PointMassModel model(kLimits);
+  LocalGoal goal;
+  goal.pose = {{90, 50, 70}, std::numbers::pi / 2, 0.0};
+  const BoxWorld free_space({-200, -200, 0}, {200, 200, 100});
+  const AnalyticShot first = fly_analytic_shot(model, level_start(), goal, free_space, 1.0);
+  ASSERT_TRUE(first.accepted());
+  AnalyticShotSettings wide;
+  wide.wider_when_blocked = true;
+  // The box goes where the first curve lies furthest from the wider one (turns at 1.2 Rh,min to a pose
+  // Rh,min / 2 before the goal, then straight on to it: analytic_shot.cpp).
+  AircraftLimits wider_limits = kLimits;
+  wider_limits.min_turn_radius *= 1.2;
+  Pose before = goal.pose;
+  before.position -= 0.5 * kLimits.min_turn_radius * goal.pose.direction();
+  std::vector<Eigen::Vector3d> second;
+  for (const Pose& q : dubins_airplane_path({level_start().position, 0.0, 0.0}, before, wider_limits,
+                                            VerticalProfile::match_pitch).sample(1.0))
+    second.push_back(q.position);
+  for (double t = 0.0; t <= 1.0; t += 0.05) second.push_back(before.position + t * (goal.pose.position - before.position));
+  double best = 0.0;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+  for (const Pose& p : first.path.sample(1.0)) {
+    double nearest = 1e9;
+    for (const Eigen::Vector3d& q : second) nearest = std::min(nearest, (p.position - q).norm());
+    if (nearest > best) best = nearest, at = p.position;
+  }
+  ASSERT_GT(best, 6.0);  // the curves part by more than a box and both margins
+  const Eigen::Vector3d half(1, 1, 1);
+  const BoxWorld blocked({-200, -200, 0}, {200, 200, 100}, {{at - half, at + half}});
+  EXPECT_EQ(fly_analytic_shot(model, level_start(), goal, blocked, 1.0).outcome, ShotOutcome::blocked);
+  const AnalyticShot shot = fly_analytic_shot(model, level_start(), goal, blocked, 1.0, wide);
+  ASSERT_TRUE(shot.accepted());
+  EXPECT_TRUE(goal.contains({shot.end().position, shot.end().yaw, shot.end().pitch}));
+  EXPECT_GT(shot.flown_length(), first.flown_length());  // the wider way is the longer one
+  expect_clear(blocked, shot.points, 1.0);
+}
+
 TEST(AnalyticShot, AFlightThatMissesTheGoalRegionIsRejected) {
   // A half turn at Rh,min straight into the goal: the follower's roll lag cuts inside the last arc, and
   // a 5 cm goal ball is not entered (checked here over every flown state), on the second, wider try
