@@ -1,7 +1,8 @@
 // The F-16's evaluation is tuned for speed (shared table intervals, one trigonometric evaluation per
 // angle, the load factor alone where only it is read). These tests hold it to what the straightforward
 // evaluation computed: each manoeuvre's states, recorded from the code before that tuning (59d35bb),
-// must come out the same to 1e-9. A golden file, since sameness to the old model is the point.
+// must come out the same to 1e-9 (at the step they were recorded at). A golden file, since sameness to
+// the old model is the point.
 #include "slalom/planning/analytic_shot.hpp"
 #include "slalom/planning/f16/f16_aircraft_model.hpp"
 
@@ -44,9 +45,17 @@ void expect_same(const Recorded& actual, const Recorded& expected, const char* w
   }
 }
 
+// The recordings were made at an RK4 step (and autopilot period) of 0.02 s; the model flies at 0.05 s
+// since session 7, held to them by TheDefaultStepFliesTheRecordedManoeuvres below.
+F16ModelConfig recorded_config() {
+  F16ModelConfig c;
+  c.integration_step = 0.02;
+  return c;
+}
+
 // The limits as the planner uses them; the measurement is the first thing every F-16 flight does.
 const F16AircraftModel& model() {
-  static const F16AircraftModel m(F16ModelConfig{}, 2.0);
+  static const F16AircraftModel m(recorded_config(), 2.0);
   return m;
 }
 
@@ -55,8 +64,8 @@ struct Leg {
   int steps;  // of 0.1 s, as the runtime commands
 };
 
-Recorded fly(const AircraftState& start, const std::vector<Leg>& legs) {
-  F16AircraftModel m = model();
+Recorded fly(const AircraftState& start, const std::vector<Leg>& legs, const F16AircraftModel& with = model()) {
+  F16AircraftModel m = with;
   m.reset(start);
   for (const Leg& leg : legs)
     for (int i = 0; i < leg.steps; ++i) m.advance(leg.command, 0.1);
@@ -119,6 +128,47 @@ TEST(F16RecordedFlight, AnalyticShotFliesTheSameStates) {
       0, 428, 70.491106929599539, 37.761165752906372, 57.801580785285545, 1.5785912266642554,
       0.093307850675006729, -0.016399476364561332, 2.0025797470953202, 42.700000000000337};
   expect_same(actual, expected, "shot");
+}
+
+// The model's own step (0.05 s) against the 0.02 s recordings above: the same manoeuvres, 25-30 s at the
+// limits of bank and climb, end within 0.36 m (the banked trim's 65 m; the others 2-3 cm) and 0.42
+// degrees of them, and the measured limits within 0.1 %. The autopilot runs once a step, so the flight
+// changes with the step at first order: 0.01 s ends 0.12 m from the 0.02 s recording too. One step per
+// control step (0.1 s) is where the loops stop settling: the level turn ends 11.6 m and 3.6 degrees off,
+// the banked trim 14.6 m and 22 degrees.
+TEST(F16RecordedFlight, TheDefaultStepFliesTheRecordedManoeuvres) {
+  const F16AircraftModel coarse(F16ModelConfig{}, 2.0);
+  ASSERT_EQ(F16ModelConfig{}.integration_step, 0.05);
+  const AircraftLimits a = coarse.limits(), b = model().limits();
+  EXPECT_NEAR(a.min_turn_radius, b.min_turn_radius, 1e-3 * b.min_turn_radius);
+  EXPECT_NEAR(a.min_vertical_turn_radius, b.min_vertical_turn_radius, 1e-3 * b.min_vertical_turn_radius);
+  EXPECT_EQ(a.max_climb, b.max_climb);
+  const double roll = model().max_roll(), mu = model().limits().max_climb;
+  struct Manoeuvre {
+    const char* name;
+    AircraftState start;
+    std::vector<Leg> legs;
+  };
+  const std::vector<Manoeuvre> manoeuvres{
+      {"turn and reversal", {Eigen::Vector3d(5.0, -3.0, 20.0), 0.4, 0.0, 0.0, 2.0, 0.0},
+       {{{roll, 0.0, 2.0}, 150}, {{-roll, 0.0, 2.0}, 150}}},
+      {"pull-up and push-over", {Eigen::Vector3d(0.0, 0.0, 50.0), -2.0, 0.0, 0.0, 2.0, 3.0},
+       {{{0.0, mu, 2.0}, 100}, {{0.0, -mu, 2.0}, 150}}},
+      {"banked trim", {Eigen::Vector3d(1.0, 2.0, 30.0), 1.0, 0.1, 0.6 * roll, 2.0, 0.0},
+       {{{-roll, -0.05, 2.0}, 200}, {{0.3 * roll, 0.08, 2.1}, 100}}},
+  };
+  for (const Manoeuvre& m : manoeuvres) {
+    const Recorded fine = fly(m.start, m.legs), actual = fly(m.start, m.legs, coarse);
+    const Eigen::Vector3d off(actual[0] - fine[0], actual[1] - fine[1], actual[2] - fine[2]);
+    std::printf("%s: position %.4f m, yaw %.4f, pitch %.4f, roll %.4f deg, speed %.5f m/s\n", m.name, off.norm(),
+                std::remainder(actual[3] - fine[3], 2 * std::numbers::pi) / kDeg, (actual[4] - fine[4]) / kDeg,
+                (actual[5] - fine[5]) / kDeg, actual[6] - fine[6]);
+    EXPECT_LT(off.norm(), 0.5) << m.name;
+    EXPECT_LT(std::abs(std::remainder(actual[3] - fine[3], 2 * std::numbers::pi)), 0.5 * kDeg) << m.name;
+    EXPECT_LT(std::abs(actual[4] - fine[4]), 0.3 * kDeg) << m.name;
+    EXPECT_LT(std::abs(actual[5] - fine[5]), 0.3 * kDeg) << m.name;
+    EXPECT_LT(std::abs(actual[6] - fine[6]), 1e-3) << m.name;
+  }
 }
 
 }  // namespace

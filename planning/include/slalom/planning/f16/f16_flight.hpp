@@ -16,7 +16,7 @@ struct F16ModelConfig {
   // Air data and thrust are evaluated at this altitude: the course's few tens of metres are a few
   // thousand feet at full scale, and the planner's limits assume one air mass.
   double air_data_altitude_ft = 0.0;
-  double integration_step = 0.02;  // s: RK4 step, and the autopilot's control period
+  double integration_step = 0.05;  // s: RK4 step, and the autopilot's control period
   AutopilotLimits autopilot;
 
   // Full-scale feet (or ft/s) per model metre (or m/s).
