@@ -3,6 +3,7 @@
 #include "slalom/planning/f16/aerodynamics.hpp"
 #include "slalom/planning/f16/atmosphere.hpp"
 #include "slalom/planning/f16/engine.hpp"
+#include "slalom/planning/f16/sin_cos.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -24,12 +25,12 @@ constexpr double kXqr = kJz * (kJz - kJy) + kJxz * kJxz;
 constexpr double kZpq = (kJx - kJy) * kJx + kJxz * kJxz;
 constexpr double kYpr = kJz - kJx;
 
-// Body-axis velocity components from airspeed and flow angles (cb = cos(beta)).
+// Body-axis velocity components from airspeed and flow angles.
 struct BodyVelocity {
   double u, v, w;
 };
-BodyVelocity body_velocity(const StateVector& x, double cb) {
-  return {x[kVt] * std::cos(x[kAlpha]) * cb, x[kVt] * std::sin(x[kBeta]), x[kVt] * std::sin(x[kAlpha]) * cb};
+BodyVelocity body_velocity(const StateVector& x, const SinCos& alpha, const SinCos& beta) {
+  return {x[kVt] * alpha.cos * beta.cos, x[kVt] * beta.sin, x[kVt] * alpha.sin * beta.cos};
 }
 
 // Sines and cosines of the Euler angles, each computed once per evaluation.
@@ -37,8 +38,8 @@ struct EulerTrig {
   double sph, cph, sth, cth, sps, cps;
 };
 EulerTrig euler_trig(const StateVector& x) {
-  return {std::sin(x[kPhi]), std::cos(x[kPhi]), std::sin(x[kTheta]), std::cos(x[kTheta]),
-          std::sin(x[kPsi]), std::cos(x[kPsi])};
+  const SinCos phi = sin_cos(x[kPhi]), theta = sin_cos(x[kTheta]), psi = sin_cos(x[kPsi]);
+  return {phi.sin, phi.cos, theta.sin, theta.cos, psi.sin, psi.cos};
 }
 
 Eigen::Vector3d to_navigation(const BodyVelocity& b, const EulerTrig& e) {
@@ -62,7 +63,7 @@ AirData air_data_of(const StateVector& x, const Parameters& parameters) {
 }  // namespace
 
 Eigen::Vector3d navigation_velocity(const StateVector& x) {
-  return to_navigation(body_velocity(x, std::cos(x[kBeta])), euler_trig(x));
+  return to_navigation(body_velocity(x, sin_cos(x[kAlpha]), sin_cos(x[kBeta])), euler_trig(x));
 }
 
 double normal_load_factor(const StateVector& x, const Controls& u, const Parameters& parameters) {
@@ -86,8 +87,9 @@ Derivatives derivatives(const StateVector& x, const Controls& u, const Parameter
                                                 x[kR], u.elevator_deg, u.aileron_deg, u.rudder_deg, parameters.xcg});
 
   const double p = x[kP], q = x[kQ], r = x[kR];
-  const double cb = std::cos(x[kBeta]);
-  const BodyVelocity body = body_velocity(x, cb);
+  const SinCos beta = sin_cos(x[kBeta]);
+  const double cb = beta.cos;
+  const BodyVelocity body = body_velocity(x, sin_cos(x[kAlpha]), beta);
   const double bu = body.u, bv = body.v, bw = body.w;
   const EulerTrig e = euler_trig(x);
   const double sth = e.sth, cth = e.cth, sph = e.sph, cph = e.cph;
