@@ -31,13 +31,15 @@ function(slalom_library_tests lib)
   if(SLALOM_SANITIZE)
     # The test code itself without UBSan's checks on every pointer use (null, alignment, object-size,
     # vptr), which took its compile time from ASan's alone to 1.7x (export_gltf_test.cpp: 15.9 s ASan,
-    # 26.6 s with all of UBSan, 16.8 s without those four). The library code under test keeps them all;
-    # ASan still reports a null dereference.
-    target_compile_options(${target} PRIVATE -fno-sanitize=vptr,alignment,null,object-size)
+    # 26.6 s with all of UBSan, 16.8 s without those four), nor ASan's use-after-scope (course_io_test.cpp
+    # 13.9 -> 10.9 s). The library code under test keeps them all; ASan still reports a null dereference.
+    target_compile_options(${target} PRIVATE -fno-sanitize=vptr,alignment,null,object-size
+                                             -fno-sanitize-address-use-after-scope)
   endif()
-  if(lib STREQUAL "app")
-    # The CLI tests' time is in the processes they start, not in their own code: -O1 compiles them in a
-    # third less CPU than -O2.
+  if(lib STREQUAL "app" OR lib STREQUAL "scene")
+    # Their time is in the processes they start (the CLI) or the library code they call (scene/), not in
+    # their own code: -O1 compiles them in a quarter to a third less CPU than -O2 (export_gltf_test.cpp
+    # 12.2 -> 9.1 s).
     target_compile_options(${target} PRIVATE -O1)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       # With a PCH, GCC 12 raises false -Warray-bounds and -Wstringop-overflow inside libstdc++'s inlined
