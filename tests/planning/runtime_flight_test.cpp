@@ -252,62 +252,62 @@ TEST(RuntimeFlight, BothPlannersFailingHandsOverToACollisionFreeLoiter) {
   EXPECT_GE(r.emergency_update_ms.size(), static_cast<std::size_t>(r.trajectory.back().t / 1.0));
 }
 
-// Issue 12: a route that misses the gate (30 m to its side) and a refinement that always fails: the
-// come-around (out along the axis and back in on a Dubins-airplane path, flown and checked) gets through.
-TEST(RuntimeFlight, AGateTheRefinementCannotReachIsFlownByTheComeAround) {
+// Issue 12's off-axis course: a route 30 m to the side of both gates (the second at 120 degrees), a known
+// box beside the first approach, and a local search that always fails.
+struct OffAxisCourse {
   ShapeWorld world;
-  world.boxes.push_back({{250, 40, 0}, {330, 120, 150}});  // known, beside the gate's approach
-  const std::vector<Gate> gates{{{300, 0, 60}, direction(0), 8}, {{450, 200, 70}, direction(120), 8}};
-  const PointMassModel model(kLimits);
-  test::LegRoutePlanner global(kLimits);
-  global.aim_off = {0, -30, 0};
-  test::FailingLocalPlanner local;
+  std::vector<Gate> gates{{{300, 0, 60}, direction(0), 8}, {{450, 200, 70}, direction(120), 8}};
+  OffAxisCourse() { world.boxes.push_back({{250, 40, 0}, {330, 120, 150}}); }
+
+  RuntimeResult fly(const runtime::RuntimeSettings& settings) {
+    const PointMassModel model(kLimits);
+    test::LegRoutePlanner global(kLimits);
+    global.aim_off = {0, -30, 0};
+    test::FailingLocalPlanner local;
+    FlightRuntime runtime(model, global, local, settings);
+    auto problem = problem_for(world, gates);
+    runtime.reset(problem);
+    runtime.run();
+    return runtime.result();
+  }
+  // Flown as the checker sees it: both gates in order, clear of the boxes, within the aircraft's limits.
+  void expect_flown(const RuntimeResult& r) {
+    ASSERT_EQ(r.status, FlightStatus::ok) << r.reason;
+    const FlightCheck c = check_flight(r, gates, RuntimeProblem{}.align_tolerance, world);
+    EXPECT_EQ(c.gates_in_order, (std::vector<std::size_t>{0, 1}));
+    EXPECT_GT(c.min_obstacle_distance, 0.0);
+    EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
+    EXPECT_LE(c.max_climb, kLimits.max_climb + 1e-6);
+    ASSERT_EQ(r.gates_passed.size(), 2u);
+  }
+};
+
+// The come-around (out along the axis and back in on a Dubins-airplane path, flown and checked) gets
+// through where the refinement cannot.
+TEST(RuntimeFlight, AGateTheRefinementCannotReachIsFlownByTheComeAround) {
+  OffAxisCourse course;
   runtime::RuntimeSettings settings;
   settings.gate_shot_distance = 0.0;  // the far shot would get there first (next test)
-  FlightRuntime runtime(model, global, local, settings);
-  auto problem = problem_for(world, gates);
-  runtime.reset(problem);
-  ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
-  const RuntimeResult& r = runtime.result();
-  const FlightCheck c = check_flight(r, gates, problem.align_tolerance, world);
-  EXPECT_EQ(c.gates_in_order, (std::vector<std::size_t>{0, 1}));
-  EXPECT_GT(c.min_obstacle_distance, 0.0);
-  EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
-  EXPECT_LE(c.max_climb, kLimits.max_climb + 1e-6);
-  ASSERT_EQ(r.gates_passed.size(), 2u);
+  const RuntimeResult r = course.fly(settings);
+  ASSERT_NO_FATAL_FAILURE(course.expect_flown(r));
   for (const auto& g : r.gates_passed) {
     EXPECT_EQ(g.approach, runtime::GateApproach::come_around);
     EXPECT_EQ(g.misses, 0u);  // tried as soon as both refinements failed, before the route missed
   }
 }
 
-// The same route 30 m off the gates and a search that always fails: with the far shot (the default), each
-// approach is one analytic shot from gate_shot_distance out, flown and checked, and no search is asked.
-// A gate whose direct curve a known wall blocks falls back to the search nearer the gate.
+// With the far shot (the default), each approach is one analytic shot from gate_shot_distance out, flown
+// and checked, and no search is asked. A gate whose direct curve a known wall blocks falls back to the
+// search nearer the gate.
 TEST(RuntimeFlight, TheApproachIsFirstTriedAsOneShotFromFurtherOut) {
-  ShapeWorld world;
-  world.boxes.push_back({{250, 40, 0}, {330, 120, 150}});
-  const std::vector<Gate> gates{{{300, 0, 60}, direction(0), 8}, {{450, 200, 70}, direction(120), 8}};
-  const PointMassModel model(kLimits);
-  test::LegRoutePlanner global(kLimits);
-  global.aim_off = {0, -30, 0};
-  test::FailingLocalPlanner local;
+  OffAxisCourse course;
   const runtime::RuntimeSettings settings;
   ASSERT_EQ(settings.gate_shot_distance, 200.0);
-  FlightRuntime runtime(model, global, local, settings);
-  auto problem = problem_for(world, gates);
-  runtime.reset(problem);
-  ASSERT_EQ(runtime.run(), FlightStatus::ok) << runtime.result().reason;
-  const RuntimeResult& r = runtime.result();
-  const FlightCheck c = check_flight(r, gates, problem.align_tolerance, world);
-  EXPECT_EQ(c.gates_in_order, (std::vector<std::size_t>{0, 1}));
-  EXPECT_GT(c.min_obstacle_distance, 0.0);
-  EXPECT_GE(c.min_turn_radius, 0.98 * kLimits.min_turn_radius);
-  EXPECT_LE(c.max_climb, kLimits.max_climb + 1e-6);
-  ASSERT_EQ(r.gates_passed.size(), 2u);
+  const RuntimeResult r = course.fly(settings);
+  ASSERT_NO_FATAL_FAILURE(course.expect_flown(r));
   for (const auto& g : r.gates_passed) {
     EXPECT_EQ(g.approach, runtime::GateApproach::shot);
-    EXPECT_LT(g.offset, 0.5 * gates[g.gate].radius);
+    EXPECT_LT(g.offset, 0.5 * course.gates[g.gate].radius);
     EXPECT_EQ(g.misses, 0u);
   }
   std::vector<PlanEvent> shots;
@@ -326,14 +326,10 @@ TEST(RuntimeFlight, TheApproachIsFirstTriedAsOneShotFromFurtherOut) {
 
   // A wall across the first leg's direct curve (near y = -8 at x = 160), clear of the route (y = -18.5
   // there): that shot is turned down and the search (here failing) is asked, then the come-around.
-  ShapeWorld walled = world;
-  walled.boxes.push_back({{150, -12, 0}, {170, 8, 150}});
-  FlightRuntime second(model, global, local, settings);
-  auto walled_problem = problem_for(walled, gates);
-  second.reset(walled_problem);
-  ASSERT_EQ(second.run(), FlightStatus::ok) << second.result().reason;
-  const RuntimeResult& w = second.result();
-  ASSERT_EQ(w.gates_passed.size(), 2u);
+  OffAxisCourse walled;
+  walled.world.boxes.push_back({{150, -12, 0}, {170, 8, 150}});
+  const RuntimeResult w = walled.fly(settings);
+  ASSERT_NO_FATAL_FAILURE(walled.expect_flown(w));
   EXPECT_EQ(w.gates_passed[0].approach, runtime::GateApproach::come_around);
   EXPECT_EQ(w.gates_passed[1].approach, runtime::GateApproach::shot);
   const auto failed_shot = std::find_if(w.events.begin(), w.events.end(), [](const PlanEvent& e) {
@@ -342,7 +338,6 @@ TEST(RuntimeFlight, TheApproachIsFirstTriedAsOneShotFromFurtherOut) {
   ASSERT_NE(failed_shot, w.events.end());
   EXPECT_FALSE(failed_shot->success);
   EXPECT_TRUE(std::any_of(failed_shot, w.events.end(), [](const PlanEvent& e) { return e.kind == PlanEvent::Kind::local_gate; }));
-  EXPECT_GT(check_flight(w, gates, walled_problem.align_tolerance, walled).min_obstacle_distance, 0.0);
 }
 
 // A gate pitched 80 degrees cannot be crossed within the 20-degree alignment by an aircraft that climbs
