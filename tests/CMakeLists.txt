@@ -29,12 +29,12 @@ function(slalom_library_tests lib)
     target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp>)
   endif()
   if(SLALOM_SANITIZE)
-    # The test code itself without UBSan's checks on every pointer use (null, alignment, object-size,
-    # vptr), which took its compile time from ASan's alone to 1.7x (export_gltf_test.cpp: 15.9 s ASan,
-    # 26.6 s with all of UBSan, 16.8 s without those four), nor ASan's use-after-scope (course_io_test.cpp
-    # 13.9 -> 10.9 s). The library code under test keeps them all; ASan still reports a null dereference.
-    target_compile_options(${target} PRIVATE -fno-sanitize=vptr,alignment,null,object-size
-                                             -fno-sanitize-address-use-after-scope)
+    # The sanitizers check the code under test, compiled into planning/, scene/ and the CLI with all of
+    # ASan and UBSan; the test code itself is linked with their runtimes but not instrumented. Instrumented,
+    # it was half of this pass's compiling (export_gltf_test.cpp: 11.1 s plain, 26.6 s with ASan and UBSan).
+    # GCC 12 at -O1 warns falsely that an inlined std::optional may be used uninitialized (it did with
+    # use-after-scope off); the first pass, at -O2, keeps that warning.
+    target_compile_options(${target} PRIVATE -fno-sanitize=all -Wno-maybe-uninitialized)
   endif()
   if(lib STREQUAL "app" OR lib STREQUAL "scene")
     # Their time is in the processes they start (the CLI) or the library code they call (scene/), not in
