@@ -35,6 +35,8 @@ function(slalom_library_tests lib)
     # GCC 12 at -O1 warns falsely that an inlined std::optional may be used uninitialized (it did with
     # use-after-scope off); the first pass, at -O2, keeps that warning.
     target_compile_options(${target} PRIVATE -fno-sanitize=all -Wno-maybe-uninitialized)
+    # What the tests ask when the code they run is sanitized (__SANITIZE_ADDRESS__ speaks of their own).
+    target_compile_definitions(${target} PRIVATE SLALOM_SANITIZED=1)
   endif()
   if(lib STREQUAL "app" OR lib STREQUAL "scene")
     # Their time is in the processes they start (the CLI) or the library code they call (scene/), not in

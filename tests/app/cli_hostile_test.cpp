@@ -435,7 +435,7 @@ TEST_F(CliHostile, ATimeLimitStopsTheRunNamingThePhase) {
 }
 
 TEST_F(CliHostile, AMemoryLimitStopsTheRunNamingThePhase) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SLALOM_SANITIZED)
   GTEST_SKIP() << "no address-space limit under AddressSanitizer";
 #endif
   // A known box 1.9 km wide, away from the gates: within what the map may use, far more than 300 MB of blocks.
@@ -466,7 +466,7 @@ TEST_F(CliHostile, RenderStopsAtItsBudgetNamingThePhase) {
   EXPECT_LT(slow.seconds, 0.3 + 1.0 + 2.0);
   EXPECT_FALSE(fs::exists(png)) << "the earlier PNG is removed";
   expect_no_outputs("render time limit");
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(SLALOM_SANITIZED)
   J j = base_course();  // as in AMemoryLimitStopsTheRunNamingThePhase
   j["world"]["max"] = {3000, 3000, 320};
   j["obstacles"].push_back({{"type", "box"}, {"min", {1000, 1000, 0}}, {"max", {2900, 2900, 40}}, {"known", true}});

@@ -33,7 +33,7 @@ using slalom::test::TrafficCourseGenerator;
 // The first 15 of the courses `slalom-bench flight --traffic` flies (50 and more; docs/benchmarks.md),
 // three of them the F-16's: their blind and traffic flights take 3 s CPU each course, ten times the
 // point-mass's. Under the sanitizers three point-mass courses.
-#ifdef __SANITIZE_ADDRESS__
+#ifdef SLALOM_SANITIZED
 constexpr std::uint32_t kCourses = 3;
 #else
 constexpr std::uint32_t kCourses = 15;
