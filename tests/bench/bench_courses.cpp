@@ -9,7 +9,6 @@
 
 #include "slalom/planning/dubins_airplane.hpp"
 
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include <charconv>
 #include <ctime>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <thread>

@@ -294,9 +294,7 @@ bool FlightRuntime::plan_local(const LocalGoal& goal, PlanEvent::Kind kind, doub
   if (to_gate) {
     // An approach planned round traffic that the old path or the direct curve would have met is a detour
     // for that traffic, though no blockage asked for it (the search sees the predictions before it does).
-    for (const std::size_t id : traffic_on_way_to_gate(goal))
-      for (TrafficEncounter& e : result_.traffic)
-        if (e.obstacle == id) ++e.detours;
+    for (const std::size_t id : traffic_on_way_to_gate(goal)) count_detour(id);
   }
   follow_local(std::move(points), to_gate, resume_arc, exit_direction);
   if (to_gate) f_.gate.approach = shot ? GateApproach::shot : GateApproach::refined;
@@ -321,6 +319,11 @@ void FlightRuntime::follow_local(std::vector<Eigen::Vector3d> points, bool to_ga
   }
   follow(std::move(points), std::move(tags));
   if (to_gate) f_.mode = Mode::approach;
+}
+
+void FlightRuntime::count_detour(std::size_t id) {
+  for (TrafficEncounter& e : result_.traffic)
+    if (e.obstacle == id) ++e.detours;
 }
 
 std::vector<std::size_t> FlightRuntime::traffic_on_way_to_gate(const LocalGoal& goal) const {
@@ -462,8 +465,7 @@ bool FlightRuntime::handle_blockage() {
           f_.traffic_retry_time = now + 1.0;
           return true;
         }
-        for (TrafficEncounter& e : result_.traffic)
-          if (e.obstacle == *blocked->moving) ++e.detours;
+        count_detour(*blocked->moving);
         continue;
       }
       if (blocked->advisory) f_.mode = Mode::route_kept;
@@ -548,9 +550,13 @@ void FlightRuntime::refine_gate() {
   const Gate& gate = next_gate_ref();
   const LocalGoal goal = gate_goal(gate, 0.5);
   const AircraftState now = model_->state();
+  // Asked every control step, for the far shot's distance and the search's: the direct curve's length
+  // is found once.
+  std::optional<double> direct;
   const auto within = [&](double distance) {
-    return *gate_arc - f_.follower->progress() <= distance ||
-           dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length <= distance;
+    if (*gate_arc - f_.follower->progress() <= distance) return true;
+    if (!direct) direct = dubins_airplane_length({now.position, now.yaw, now.pitch}, goal.pose, model_->limits()).length;
+    return *direct <= distance;
   };
   // After a miss the far shot, which is what the first pass flew or could not, is not tried again.
   if (settings_.gate_shot_distance > 0 && !missed && !f_.gate.shot_tried && f_.gate.refinements == 0 &&
@@ -578,9 +584,7 @@ bool FlightRuntime::shoot_gate(const LocalGoal& goal, double gate_arc) {
     // traffic the direct curve would have met.
     const std::vector<std::size_t> met = traffic_on_way_to_gate(goal);
     if (!met.empty() && fly_analytic_shot(*model_, model_->state(), goal, known(), plan_margin(), shot_settings).accepted())
-      for (const std::size_t id : met)
-        for (TrafficEncounter& e : result_.traffic)
-          if (e.obstacle == id) ++e.detours;
+      for (const std::size_t id : met) count_detour(id);
   }
   record_event(PlanEvent::Kind::gate_shot, ok, shot.flown.size(), clock.wall_ms(), clock.cpu_ms());
   result_.local_time_ms += result_.events.back().time_ms;

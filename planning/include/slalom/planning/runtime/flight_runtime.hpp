@@ -243,6 +243,8 @@ class FlightRuntime {
   // The moving obstacles (MovingObstacle::id) whose predictions the way to the next gate, as it would be
   // flown without them, comes too close to.
   std::vector<std::size_t> traffic_on_way_to_gate(const LocalGoal& goal) const;
+  // One more detour for the moving obstacle `id` (MovingObstacle::id).
+  void count_detour(std::size_t id);
 
   std::unique_ptr<AircraftModel> model_;
   GlobalRoutePlanner* global_;
